@@ -1,0 +1,296 @@
+"""The two players' action spaces (paper section III-A, SPEC section 4).
+
+* ``A_v(k)``, the vehicle's: every admissible traversal from where the car stands (forward only,
+  no aisle twice, covering every aisle not yet driven in this lap). :func:`vehicle_actions` lists
+  them with the paper's breadth-first search whose frontier holds position, heading and the
+  aisles still unexplored. Because a traversal is fixed by the order in which it drives the
+  aisles, :func:`aisle_orders` and :func:`sample_aisle_orders` give the same set (or a uniform
+  sample of it) as orders, which :func:`order_costs` prices for all actions at once.
+* ``A_p(k)``, the lot's (Algorithm 1): every arrangement of free nodes over the unvisited spot
+  nodes that can hold ``n_a(k)`` free spots, as a boolean matrix (arrangements x nodes).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections import deque
+from collections.abc import Sequence
+
+import numpy as np
+
+from parksim.knowledge import Knowledge
+from parksim.lot import ENTRANCE, Lot
+from parksim.routes import INF, AisleGeometry
+
+
+class ActionSpaceTooLarge(ValueError):
+    """Enumeration was asked for an action space beyond the configured limit."""
+
+
+# --- A_v: the vehicle's traversals ------------------------------------------------------
+def vehicle_actions(lot: Lot, knowledge: Knowledge) -> list[tuple[str, ...]]:
+    """Every admissible traversal from the current position, by breadth-first search.
+
+    A frontier entry is (walk so far, aisles still to explore); the walk's last two nodes give
+    position and heading. A traversal ends at the connector where it leaves its last aisle.
+    """
+    here, prev = knowledge.here, knowledge.prev
+    unexplored = knowledge.unvisited_aisles(lot)
+    current = lot.aisle_of(here)
+    frontier = deque([((prev, here) if prev else (here,), unexplored)])
+    done: list[tuple[str, ...]] = []
+    while frontier:
+        walk, todo = frontier.popleft()
+        cur = walk[-1]
+        if not todo and lot.aisle_of(cur) is None:
+            done.append(walk[1:] if prev else walk)
+            continue
+        before = walk[-2] if len(walk) > 1 else None
+        for nxt in lot.next_nodes(before, cur):
+            row = lot.aisle_of(nxt)
+            if row is not None and lot.aisle_of(cur) is None:  # turning into an aisle
+                if row not in todo:
+                    continue
+                frontier.append(((*walk, nxt), todo - {row}))
+            else:
+                frontier.append(((*walk, nxt), todo))
+    del current
+    return sorted(done)
+
+
+def traversal_running_costs(
+    lot: Lot, costs_edge: dict, traversal: Sequence[str], nodes: Sequence[str]
+) -> np.ndarray:
+    """Running cost from the start of ``traversal`` to the first arrival at each of ``nodes``."""
+    first: dict[str, float] = {}
+    total = 0.0
+    first[traversal[0]] = 0.0
+    for a, b in zip(traversal, traversal[1:], strict=False):
+        total += costs_edge[(a, b)]
+        first.setdefault(b, total)
+    return np.array([first.get(n, INF) for n in nodes])
+
+
+def _start_position(lot: Lot, knowledge: Knowledge) -> tuple[str, str | None, float]:
+    """Where an aisle order starts: (connector, how it got there, cost so far)."""
+    here, prev = knowledge.here, knowledge.prev
+    if here == ENTRANCE:
+        corner = lot.entrance_corner
+        return corner, ENTRANCE, None  # type: ignore[return-value]
+    return here, prev, 0.0  # type: ignore[return-value]
+
+
+def _first_aisles(lot: Lot, knowledge: Knowledge, unvisited: frozenset[int]) -> list[int]:
+    """Aisles an order may start with, given the heading (no U-turn on a connector)."""
+    here, prev = knowledge.here, knowledge.prev
+    if lot.aisle_of(here) is not None or here == ENTRANCE:
+        return sorted(unvisited)
+    if lot.heading_is_vertical(prev, here):
+        step = lot.nodes[here].row - lot.nodes[prev].row  # type: ignore[index]
+        return sorted(a for a in unvisited if (a - lot.nodes[here].row) * step >= 0)
+    return sorted(unvisited)
+
+
+def count_vehicle_actions(lot: Lot, knowledge: Knowledge) -> int:
+    unvisited = knowledge.unvisited_aisles(lot)
+    if not unvisited:
+        return 1
+    return len(_first_aisles(lot, knowledge, unvisited)) * math.factorial(len(unvisited) - 1)
+
+
+def aisle_orders(lot: Lot, knowledge: Knowledge) -> list[tuple[int, ...]]:
+    """``A_v`` as aisle orders (the same set as :func:`vehicle_actions`), sorted."""
+    unvisited = knowledge.unvisited_aisles(lot)
+    if not unvisited:
+        return [()]
+    orders = []
+    for first in _first_aisles(lot, knowledge, unvisited):
+        rest = sorted(unvisited - {first})
+        orders.extend((first, *perm) for perm in itertools.permutations(rest))
+    return orders
+
+
+def sample_aisle_orders(
+    lot: Lot, knowledge: Knowledge, cap: int, rng: np.random.Generator
+) -> list[tuple[int, ...]]:
+    """Up to ``cap`` distinct orders drawn uniformly from ``A_v`` (all of them if it is small)."""
+    total = count_vehicle_actions(lot, knowledge)
+    if total <= cap:
+        return aisle_orders(lot, knowledge)
+    unvisited = knowledge.unvisited_aisles(lot)
+    firsts = _first_aisles(lot, knowledge, unvisited)
+    chosen: dict[tuple[int, ...], None] = {}
+    while len(chosen) < cap:
+        first = firsts[int(rng.integers(len(firsts)))]
+        rest = np.array(sorted(unvisited - {first}), dtype=np.int64)
+        order = (first, *(int(a) for a in rng.permutation(rest)))
+        chosen.setdefault(order, None)
+    return list(chosen)
+
+
+def traversal_of_order(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> tuple[str, ...]:
+    """The node sequence of the traversal that drives the aisles in ``order``."""
+    walk = [knowledge.here]
+    prev = knowledge.prev
+    # finish the current aisle
+    while lot.aisle_of(walk[-1]) is not None:
+        (nxt,) = lot.next_nodes(prev, walk[-1])
+        prev = walk[-1]
+        walk.append(nxt)
+    if walk[-1] == ENTRANCE:
+        prev = ENTRANCE
+        walk.append(lot.entrance_corner)
+    for row in order:
+        node = lot.nodes[walk[-1]]
+        col = node.col
+        step = 1 if row > node.row else -1
+        for r in range(node.row + step, row + step, step) if row != node.row else ():
+            prev = walk[-1]
+            walk.append(f"r{r}c{col}")
+        cols = range(2, lot.columns + 1) if col == 1 else range(lot.columns - 1, 0, -1)
+        for c in cols:
+            prev = walk[-1]
+            walk.append(f"r{row}c{c}")
+    del prev
+    return tuple(walk)
+
+
+def order_costs(geo: AisleGeometry, knowledge: Knowledge, orders: Sequence[Sequence[int]]) -> np.ndarray:
+    """Running cost along each order to every spot node (``len(orders)`` x ``geo.n``), at once.
+
+    Nodes the order does not reach (behind the car, in aisles already driven) cost ``inf``.
+    """
+    lot, edge = geo.lot, geo.costs.edge
+    rows = lot.rows
+    here, prev = knowledge.here, knowledge.prev
+    base = np.full(geo.n, INF)
+    cost, cur = 0.0, here
+    # the rest of the current aisle (or the step in from the entrance)
+    if lot.aisle_of(here) is not None:
+        if lot.capacity(here) > 0:
+            base[geo.index[here]] = 0.0
+        while lot.aisle_of(cur) is not None:
+            (nxt,) = lot.next_nodes(prev, cur)
+            cost += edge[(cur, nxt)]
+            prev, cur = cur, nxt
+            if cur in geo.index:
+                base[geo.index[cur]] = cost
+    elif here == ENTRANCE:
+        cost += edge[(ENTRANCE, lot.entrance_corner)]
+        cur = lot.entrance_corner
+    start_row, start_col = lot.nodes[cur].row, lot.nodes[cur].col
+    # vertical running cost along each connector, cumulative by row
+    vertical = {}
+    for col in (1, lot.columns):
+        down = [0.0]
+        for r in range(1, rows):
+            down.append(down[-1] + edge[(f"r{r}c{col}", f"r{r + 1}c{col}")])
+        up = [0.0]
+        for r in range(1, rows):
+            up.append(up[-1] + edge[(f"r{r + 1}c{col}", f"r{r}c{col}")])
+        vertical[col] = (down, up)
+
+    def along(col: int, r0: int, r1: int) -> float:
+        down, up = vertical[col]
+        return down[r1 - 1] - down[r0 - 1] if r1 >= r0 else up[r0 - 1] - up[r1 - 1]
+
+    n_orders = len(orders)
+    enter_left = np.full((n_orders, rows + 1), INF)
+    enter_right = np.full((n_orders, rows + 1), INF)
+    for k, order in enumerate(orders):
+        c, row, col = cost, start_row, start_col
+        for a in order:
+            c += along(col, row, a)
+            side = "L" if col == 1 else "R"
+            if side == "L":
+                enter_left[k, a] = c
+            else:
+                enter_right[k, a] = c
+            c += geo.through[(a, side)]
+            row, col = a, lot.columns if col == 1 else 1
+    d = np.minimum(
+        enter_left[:, geo.aisle] + geo.from_left, enter_right[:, geo.aisle] + geo.from_right
+    )
+    return np.minimum(d, base[None, :])
+
+
+def first_move(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> str | None:
+    """The direction (second node) of the traversal that drives ``order``."""
+    traversal = traversal_of_order(lot, knowledge, order)
+    return traversal[1] if len(traversal) > 1 else None
+
+
+# --- A_p: the lot's arrangements --------------------------------------------------------
+def _size_range(capacity: np.ndarray, n_available: int) -> tuple[int, int]:
+    """Sizes of free-node sets that can hold ``n_available`` free spots (|S| <= n_a <= cap(S))."""
+    if n_available == 0:
+        return 0, 0
+    largest = np.cumsum(np.sort(capacity)[::-1])
+    smallest = int(np.searchsorted(largest, n_available) + 1)
+    return smallest, min(n_available, len(capacity))
+
+
+def count_lot_actions(capacity: np.ndarray, n_available: int) -> int:
+    """|A_p|, exactly (Python integers: it is about 3.7e26 on the paper's 180-spot lot)."""
+    ones = int(np.sum(capacity == 1))
+    twos = int(np.sum(capacity == 2))
+    low, high = _size_range(capacity, n_available)
+    total = 0
+    for m in range(low, high + 1):
+        for j in range(0, min(m, twos) + 1):  # j nodes of capacity 2, m - j of capacity 1
+            if m - j <= ones and 2 * j + (m - j) >= n_available:
+                total += math.comb(twos, j) * math.comb(ones, m - j)
+    return total
+
+
+def lot_actions(capacity: np.ndarray, n_available: int, limit: int) -> np.ndarray:
+    """Algorithm 1: every feasible free-node set, as rows of a boolean matrix."""
+    total = count_lot_actions(capacity, n_available)
+    if total > limit:
+        raise ActionSpaceTooLarge(
+            f"A_p has {total} arrangements (limit {limit}): use the exact or sampled solver"
+        )
+    n = len(capacity)
+    low, high = _size_range(capacity, n_available)
+    rows = []
+    for m in range(low, high + 1):
+        for comb in itertools.combinations(range(n), m):
+            if capacity[list(comb)].sum() >= n_available:
+                rows.append(comb)
+    matrix = np.zeros((len(rows), n), dtype=bool)
+    for i, comb in enumerate(rows):
+        matrix[i, list(comb)] = True
+    return matrix
+
+
+def sample_lot_actions(
+    capacity: np.ndarray, n_available: int, cap: int, rng: np.random.Generator, limit: int
+) -> np.ndarray:
+    """Up to ``cap`` arrangements drawn uniformly from ``A_p`` (all of them if it is small)."""
+    total = count_lot_actions(capacity, n_available)
+    if total <= cap:
+        return lot_actions(capacity, n_available, limit)
+    ones_idx = np.flatnonzero(capacity == 1)
+    twos_idx = np.flatnonzero(capacity == 2)
+    low, high = _size_range(capacity, n_available)
+    classes, logw = [], []
+    for m in range(low, high + 1):
+        for j in range(0, min(m, len(twos_idx)) + 1):
+            if m - j <= len(ones_idx) and 2 * j + (m - j) >= n_available:
+                classes.append((j, m - j))
+                logw.append(
+                    math.lgamma(len(twos_idx) + 1) - math.lgamma(j + 1) - math.lgamma(len(twos_idx) - j + 1)
+                    + math.lgamma(len(ones_idx) + 1) - math.lgamma(m - j + 1)
+                    - math.lgamma(len(ones_idx) - (m - j) + 1)
+                )
+    weights = np.exp(np.array(logw) - max(logw))
+    weights /= weights.sum()
+    chosen: dict[bytes, np.ndarray] = {}
+    while len(chosen) < cap:
+        j, i = classes[int(rng.choice(len(classes), p=weights))]
+        row = np.zeros(len(capacity), dtype=bool)
+        row[rng.choice(twos_idx, size=j, replace=False)] = True
+        row[rng.choice(ones_idx, size=i, replace=False)] = True
+        chosen.setdefault(row.tobytes(), row)
+    return np.array(list(chosen.values()))

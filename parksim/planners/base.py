@@ -1,0 +1,144 @@
+"""The planner interface every strategy implements, and what all of them share.
+
+Each decision cycle a planner answers one question from the lot, the ego's knowledge and its
+position: park here, or which node next. :func:`directions` lists the moves a planner may pick
+(only those from which an admissible traversal can still be completed, SPEC section 5), in the
+documented tie-break order.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from parksim.costs import CostModel
+from parksim.knowledge import Knowledge
+from parksim.lot import Lot
+from parksim.routes import AisleGeometry, geometry
+
+TOLERANCE = 1e-9
+
+
+def close(a: float, b: float) -> bool:
+    """Costs equal up to a relative tolerance (never float ``==``, SPEC section 4)."""
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return abs(a - b) <= TOLERANCE * max(1.0, abs(a), abs(b))
+
+
+def not_above(a: float, b: float) -> bool:
+    return a <= b or close(a, b)
+
+
+@dataclass(frozen=True)
+class PlannerSettings:
+    """Knobs of the game planners (defaults as in the paper's section IV-C)."""
+
+    solver: str = "exact"  # exact | enumerate | sampled
+    sample_actions: int = 1000
+    sample_arrangements: int = 1000
+    secure_max_actions: int = 5040  # beyond this the secure strategy samples A_v (and says so)
+    enumerate_max_arrangements: int = 2_000_000
+
+
+@dataclass(frozen=True)
+class Decision:
+    """Park here, or move to ``next``; with the worst-case value of each direction."""
+
+    park: bool
+    next: str | None
+    values: Mapping[str, float] = field(default_factory=dict)
+    park_cost: float | None = None
+    approximate: bool = False  # True when a sampled action set stood in for the full one
+
+    def to_json(self) -> dict:
+        def num(v: float | None) -> float | None | str:
+            if v is None:
+                return None
+            return v if math.isfinite(v) else "inf"
+
+        return {
+            "decision": "park" if self.park else "move",
+            "next": self.next,
+            "values": {k: num(v) for k, v in self.values.items()},
+            "park_cost": num(self.park_cost),
+            "approximate": self.approximate,
+        }
+
+
+@dataclass(frozen=True)
+class PlanContext:
+    """What every planner is built with: the lot, the costs and the settings."""
+
+    lot: Lot
+    costs: CostModel
+    settings: PlannerSettings = PlannerSettings()
+
+    @property
+    def geo(self) -> AisleGeometry:
+        return geometry(self.lot, self.costs)
+
+
+class Planner(Protocol):
+    name: str
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision: ...
+
+
+# --- shared helpers ---------------------------------------------------------------------
+def aisle_door_distance(lot: Lot, row: int) -> float:
+    """How near an aisle is to the door: its nearest spot-side node's distance."""
+    return min(lot.distance_to(n, lot.door) for n in lot.aisle_nodes(row))
+
+
+def aisles_by_door(lot: Lot) -> list[int]:
+    return sorted(range(1, lot.rows + 1), key=lambda r: (aisle_door_distance(lot, r), r))
+
+
+def next_aisle(lot: Lot, knowledge: Knowledge, move: str) -> int | None:
+    """The aisle a move leads into next: its own, or the first unvisited one ahead on a connector."""
+    node = lot.nodes[move]
+    if node.kind == "spot":
+        return node.row
+    here = lot.nodes[knowledge.here]
+    unvisited = knowledge.unvisited_aisles(lot)
+    if here.kind == "connector" and here.col == node.col and here.row != node.row:
+        step = node.row - here.row
+        ahead = sorted((a for a in unvisited if (a - node.row) * step >= 0), key=lambda a: abs(a - node.row))
+        return ahead[0] if ahead else None
+    return node.row if node.row in unvisited else None
+
+
+def directions(lot: Lot, knowledge: Knowledge) -> list[str]:
+    """Completable next nodes, best first by the tie-break rule.
+
+    Tie-break (SPEC section 5): prefer the direction whose next aisle is nearest the door, then
+    the smaller node id. Planners take the first of equally good directions from this order.
+    """
+    prev, here = knowledge.prev, knowledge.here
+    unvisited = knowledge.unvisited_aisles(lot)
+    if not unvisited and lot.aisle_of(here) is None:
+        return []  # the traversal is complete
+    moves = []
+    for move in lot.next_nodes(prev, here):
+        node = lot.nodes[move]
+        remaining = unvisited - {node.row} if node.kind == "spot" else unvisited
+        if node.kind == "spot" and node.row not in unvisited and lot.aisle_of(here) != node.row:
+            continue  # would drive an aisle twice
+        if lot.can_complete(here, move, remaining):
+            moves.append(move)
+
+    def rank(move: str) -> tuple[float, str]:
+        aisle = next_aisle(lot, knowledge, move)
+        return (aisle_door_distance(lot, aisle) if aisle else math.inf, move)
+
+    return sorted(moves, key=rank)
+
+
+def lap_done(lot: Lot, knowledge: Knowledge) -> bool:
+    """No completable move is left: every aisle has been driven in this lap."""
+    return not directions(lot, knowledge)

@@ -1,0 +1,142 @@
+"""The paper's game planners: secure (eq. 5) and guarded (eq. 6), re-solved every cycle.
+
+Both compare the value of each direction with ``P``, the cost of parking here (``inf`` when the
+current node has no free spot):
+
+* **guarded** takes the direction with the least ``Jbar(g)``; it parks when ``P`` is not above it.
+* **secure** takes the action with the least worst case ``min(P, max_p J~)``; it parks when that
+  action's best spot is here, i.e. when ``P`` is not above every action's worst case.
+
+Ties (within a relative 1e-9) go to the direction listed first by
+:func:`parksim.planners.base.directions` (next aisle nearest the door, then node id); between
+actions of one direction, to the first in sorted aisle order.
+
+Solvers: ``exact`` (closed form, the default), ``enumerate`` (the definitions over the full
+action sets) and ``sampled`` (the definitions over seeded random subsets, paper section III-D).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from parksim.knowledge import Knowledge
+from parksim.planners import actions as act
+from parksim.planners.base import Decision, PlanContext, directions, not_above
+from parksim.planners.worst_case import (
+    INF,
+    action_values,
+    enumerated,
+    exact_guarded,
+    group_min,
+)
+
+SOLVERS = ("exact", "enumerate", "sampled")
+
+
+def _park_cost(ctx: PlanContext, knowledge: Knowledge) -> float:
+    return ctx.costs.park_cost(knowledge.here) if knowledge.free_here() > 0 else INF
+
+
+def _best(values: dict[str, float], order: list[str]) -> str:
+    """The direction with the least value; ties go to the earlier one in ``order``."""
+    best = order[0]
+    for move in order[1:]:
+        if values[move] < values[best] and not not_above(values[best], values[move]):
+            best = move
+    return best
+
+
+def _enumerated_values(
+    ctx: PlanContext, knowledge: Knowledge, rng: np.random.Generator | None
+) -> tuple[list[tuple[str, ...]], np.ndarray, dict[str, float]]:
+    """Per-action secure values and per-direction guarded values, by the definitions.
+
+    With ``rng`` the action sets are sampled (paper section III-D), else listed in full.
+    """
+    lot, costs, geo, settings = ctx.lot, ctx.costs, ctx.geo, ctx.settings
+    nodes = knowledge.unvisited_spot_nodes(lot)
+    idx = np.array([geo.index[n] for n in nodes], dtype=np.int64)
+    capacity = geo.capacity[idx]
+    n_available = knowledge.n_available(lot)
+    if rng is None:
+        traversals = act.vehicle_actions(lot, knowledge)
+        arrangements = act.lot_actions(capacity, n_available, settings.enumerate_max_arrangements)
+    else:
+        orders = act.sample_aisle_orders(lot, knowledge, settings.sample_actions, rng)
+        traversals = [act.traversal_of_order(lot, knowledge, o) for o in orders]
+        arrangements = act.sample_lot_actions(
+            capacity, n_available, settings.sample_arrangements, rng, settings.enumerate_max_arrangements
+        )
+    traversals = [t for t in traversals if len(t) > 1]
+    run = np.array([act.traversal_running_costs(lot, costs.edge, t, nodes) for t in traversals])
+    run = run.reshape(len(traversals), len(nodes))
+    total = costs.w_running * run + costs.w_terminal * geo.terminal[idx][None, :]
+    groups = [t[1] for t in traversals]
+    secure, guarded = enumerated(total, arrangements, groups)
+    return traversals, secure, guarded
+
+
+@dataclass
+class GuardedPlanner:
+    """Guarded strategy (eq. 6): the lot answers each direction, then the car answers the lot."""
+
+    ctx: PlanContext
+    name: str = "guarded"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        ctx = self.ctx
+        moves = directions(ctx.lot, knowledge)
+        park_cost = _park_cost(ctx, knowledge)
+        if not moves:
+            return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
+        solver = ctx.settings.solver
+        if solver == "exact":
+            values = exact_guarded(ctx, knowledge, moves)
+        else:
+            _, _, values = _enumerated_values(ctx, knowledge, rng if solver == "sampled" else None)
+            values = {m: values.get(m, INF) for m in moves}
+        best = _best(values, moves)
+        park = park_cost < INF and not_above(park_cost, values[best])
+        approximate = solver == "sampled"
+        return Decision(park, None if park else best, values, _finite(park_cost), approximate)
+
+
+@dataclass
+class SecurePlanner:
+    """Secure strategy (eq. 5): the car commits to a traversal, then the lot answers it."""
+
+    ctx: PlanContext
+    name: str = "secure"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        ctx = self.ctx
+        lot, settings = ctx.lot, ctx.settings
+        moves = directions(lot, knowledge)
+        park_cost = _park_cost(ctx, knowledge)
+        if not moves:
+            return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
+        approximate = settings.solver == "sampled"
+        if settings.solver == "exact":
+            if act.count_vehicle_actions(lot, knowledge) <= settings.secure_max_actions:
+                orders = act.aisle_orders(lot, knowledge)
+            else:  # too many traversals to list: a uniform sample, reported as approximate
+                orders = act.sample_aisle_orders(lot, knowledge, settings.secure_max_actions, rng)
+                approximate = True
+            groups = [act.first_move(lot, knowledge, o) for o in orders]
+            per_action = action_values(ctx, knowledge, orders)
+        else:
+            traversals, per_action, _ = _enumerated_values(
+                ctx, knowledge, rng if settings.solver == "sampled" else None
+            )
+            groups = [t[1] for t in traversals]
+        values = group_min(per_action, groups)
+        values = {m: values.get(m, INF) for m in moves}
+        best = _best(values, moves)
+        park = park_cost < INF and not_above(park_cost, values[best])
+        return Decision(park, None if park else best, values, _finite(park_cost), approximate)
+
+
+def _finite(value: float) -> float | None:
+    return None if value == INF else value

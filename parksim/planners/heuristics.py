@@ -1,0 +1,151 @@
+"""Heuristic baselines from the parking literature, on the shared planner interface.
+
+All of them sense only what the car passes and drive only admissible walks. The aisle a
+heuristic heads for is reached by the cheapest admissible walk; inside an aisle the only move is
+forward. "Door order" means the aisles sorted by how near they come to the door.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from parksim.knowledge import Knowledge
+from parksim.lot import Lot
+from parksim.planners.base import Decision, PlanContext, aisles_by_door, directions
+from parksim.routes import reach
+
+
+def _toward(ctx: PlanContext, knowledge: Knowledge, aisle: int) -> str | None:
+    """The first move of the cheapest admissible walk into ``aisle`` (None if none exists)."""
+    lot = ctx.lot
+    moves = directions(lot, knowledge)
+    if len(moves) <= 1:
+        return moves[0] if moves else None
+    routes = reach(ctx.geo, knowledge.prev, knowledge.here, knowledge.visited_aisles(lot))
+    run = routes.costs()
+    members = [ctx.geo.index[n] for n in lot.aisle_nodes(aisle) if n in ctx.geo.index]
+    if not members or not np.isfinite(run[members]).any():
+        return moves[0]
+    target = lot.spot_nodes[members[int(np.argmin(run[members]))]]
+    step = routes.walk_to(target)[1]
+    return step if step in moves else moves[0]
+
+
+def _next_in_door_order(lot: Lot, knowledge: Knowledge) -> int | None:
+    unvisited = knowledge.unvisited_aisles(lot)
+    return next((a for a in aisles_by_door(lot) if a in unvisited), None)
+
+
+def _drive(ctx: PlanContext, knowledge: Knowledge, aisle: int | None) -> Decision:
+    moves = directions(ctx.lot, knowledge)
+    if not moves:
+        return Decision(park=False, next=None)
+    if ctx.lot.aisle_of(knowledge.here) is not None or aisle is None:
+        return Decision(park=False, next=moves[0])
+    return Decision(park=False, next=_toward(ctx, knowledge, aisle))
+
+
+def _park_here(ctx: PlanContext, knowledge: Knowledge) -> Decision:
+    return Decision(park=True, next=None, park_cost=ctx.costs.park_cost(knowledge.here))
+
+
+@dataclass
+class MeekPlanner:
+    """meek: takes the first free spot met; drives next the unvisited aisle cheapest to enter."""
+
+    ctx: PlanContext
+    name: str = "meek"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        if knowledge.free_here() > 0:
+            return _park_here(self.ctx, knowledge)
+        lot = self.ctx.lot
+        routes = reach(self.ctx.geo, knowledge.prev, knowledge.here, knowledge.visited_aisles(lot))
+        run = routes.costs()
+        unvisited = knowledge.unvisited_aisles(lot)
+        entry = {
+            a: min(run[self.ctx.geo.index[n]] for n in lot.aisle_nodes(a) if n in self.ctx.geo.index)
+            for a in unvisited
+            if any(n in self.ctx.geo.index for n in lot.aisle_nodes(a))
+        }
+        aisle = min(entry, key=lambda a: (entry[a], a)) if entry else None
+        return _drive(self.ctx, knowledge, aisle)
+
+
+@dataclass
+class PickARowPlanner:
+    """pick-a-row: drives the aisles in door order and takes the first free spot met."""
+
+    ctx: PlanContext
+    name: str = "pick-a-row"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        if knowledge.free_here() > 0:
+            return _park_here(self.ctx, knowledge)
+        return _drive(self.ctx, knowledge, _next_in_door_order(self.ctx.lot, knowledge))
+
+
+@dataclass
+class PrudentPlanner:
+    """prudent (Krapivsky and Redner, 2019; the paper's section IV-B baseline).
+
+    Drives the aisle nearest the door first and passes the first free spot it meets there,
+    hoping for one nearer the door. A later free spot in that aisle is taken if it is nearer the
+    door than every free spot passed. Failing that, it goes on through the aisles in door order
+    and takes the first free spot met.
+    """
+
+    ctx: PlanContext
+    name: str = "prudent"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        lot, costs = self.ctx.lot, self.ctx.costs
+        door_aisle = aisles_by_door(lot)[0]
+        if knowledge.free_here() > 0:
+            if lot.aisle_of(knowledge.here) != door_aisle:
+                return _park_here(self.ctx, knowledge)
+            passed = [
+                n
+                for n in knowledge.lap_path[:-1]
+                if lot.aisle_of(n) == door_aisle and knowledge.seen.get(n, 0) > 0
+            ]
+            here_walk = costs.terminal[knowledge.here]
+            if passed and all(here_walk < costs.terminal[n] for n in passed):
+                return _park_here(self.ctx, knowledge)
+        return _drive(self.ctx, knowledge, _next_in_door_order(lot, knowledge))
+
+
+@dataclass
+class OptimisticPlanner:
+    """optimistic: heads for the door end of the aisle nearest the door, passing every free
+    spot on the way, and takes the first free spot met from there on (in door order)."""
+
+    ctx: PlanContext
+    name: str = "optimistic"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        lot, costs = self.ctx.lot, self.ctx.costs
+        door_aisle = aisles_by_door(lot)[0]
+        door_end = min(lot.aisle_nodes(door_aisle), key=lambda n: (costs.terminal[n], n))
+        reached = door_end in knowledge.path or knowledge.lap_start > 0
+        if knowledge.free_here() > 0 and reached:
+            return _park_here(self.ctx, knowledge)
+        return _drive(self.ctx, knowledge, _next_in_door_order(lot, knowledge))
+
+
+@dataclass
+class RandomPlanner:
+    """random: a uniformly random completable move at every choice; takes the first free spot."""
+
+    ctx: PlanContext
+    name: str = "random"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        if knowledge.free_here() > 0:
+            return _park_here(self.ctx, knowledge)
+        moves = directions(self.ctx.lot, knowledge)
+        if not moves:
+            return Decision(park=False, next=None)
+        return Decision(park=False, next=moves[int(rng.integers(len(moves)))])

@@ -1,0 +1,55 @@
+"""The oracle: full information, the lower bound for every strategy (SPEC section 4).
+
+It knows which spots are free (the truth it is built with) and takes the cheapest free spot by
+the cheapest admissible walk, re-planning from wherever it stands each cycle.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from parksim.knowledge import Knowledge
+from parksim.planners.base import Decision, PlanContext, directions
+from parksim.routes import INF, reach
+
+
+@dataclass
+class OraclePlanner:
+    ctx: PlanContext
+    free_nodes: Collection[str] = field(default_factory=frozenset)  # nodes with a free spot
+    name: str = "oracle"
+
+    def plan(self, knowledge: Knowledge) -> tuple[float, str | None, list[str]]:
+        """(cost, target node, walk) of the cheapest free spot from here; target None if none."""
+        ctx = self.ctx
+        lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
+        here = knowledge.here
+        best_cost, target, walk = INF, None, [here]
+        if here in self.free_nodes:
+            best_cost, target = costs.park_cost(here), here
+        if not directions(lot, knowledge):
+            return best_cost, target, walk
+        blocked = knowledge.visited_aisles(lot)
+        routes = reach(geo, knowledge.prev, here, blocked)
+        run = routes.costs()
+        total = costs.w_running * run + costs.w_terminal * geo.terminal
+        free = np.array([n in self.free_nodes and n != here for n in lot.spot_nodes])
+        if free.any():
+            masked = np.where(free, total, INF)
+            i = int(np.argmin(masked))  # ties: the first node in lot order
+            if masked[i] < best_cost:
+                best_cost, target = float(masked[i]), lot.spot_nodes[i]
+                walk = routes.walk_to(target)
+        return best_cost, target, walk
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        cost, target, walk = self.plan(knowledge)
+        if target == knowledge.here:
+            return Decision(park=True, next=None, park_cost=cost)
+        if target is None:
+            moves = directions(self.ctx.lot, knowledge)
+            return Decision(park=False, next=moves[0] if moves else None)
+        return Decision(park=False, next=walk[1], values={walk[1]: cost})

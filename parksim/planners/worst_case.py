@@ -1,0 +1,107 @@
+"""Worst-case values of the game, three ways (paper eqs. 4-6, SPEC section 5).
+
+Every solver returns, for each direction, the value of moving that way (the parking-here option
+left out, since ``max_p min(P, x_p) = min(P, max_p x_p)`` lets the caller add it back):
+
+* :func:`exact_guarded`: ``Jbar(g)`` in closed form. The lot's best reply fills the most
+  expensive unvisited nodes first, so ``Jbar(g)`` is the fill applied to the cheapest running
+  cost to each node over the group's actions (a shortest-walk search), no enumeration at all.
+* :func:`exact_secure`: ``min over a_v`` of the same fill along each action, a loop over ``A_v``
+  done as one array operation.
+* :func:`enumerated`: the definitions themselves over the listed (or sampled) action sets: the
+  payoff ``J~`` of every (action, arrangement) pair as one array, then max/min over its axes.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Sequence
+
+import numpy as np
+
+from parksim.knowledge import Knowledge
+from parksim.planners.base import PlanContext
+from parksim.routes import INF, reach
+
+
+def fill_values(costs: np.ndarray, capacity: np.ndarray, n_available: int) -> np.ndarray:
+    """The lot's best reply against each row of ``costs`` (actions x unvisited nodes).
+
+    Put the free spots on the most expensive nodes, each holding its capacity, until they hold
+    ``n_available``; the car then pays the cost of the last node filled (``inf`` when
+    ``n_available`` is 0: nothing is free beyond what it has seen).
+    """
+    costs = np.atleast_2d(costs)
+    if n_available <= 0 or costs.shape[1] == 0:
+        return np.full(costs.shape[0], INF)
+    order = np.argsort(-costs, axis=1, kind="stable")
+    held = np.cumsum(capacity[order], axis=1)
+    last = np.argmax(held >= n_available, axis=1)
+    return np.take_along_axis(costs, order, axis=1)[np.arange(costs.shape[0]), last]
+
+
+def _unvisited(ctx: PlanContext, knowledge: Knowledge) -> np.ndarray:
+    geo = ctx.geo
+    return np.array([geo.index[n] for n in knowledge.unvisited_spot_nodes(ctx.lot)], dtype=np.int64)
+
+
+def exact_guarded(ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]) -> dict[str, float]:
+    """``Jbar(g)`` for each direction ``g`` by the closed form (SPEC section 5)."""
+    lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
+    here = knowledge.here
+    visited = knowledge.visited_aisles(lot)
+    idx = _unvisited(ctx, knowledge)
+    n_available = knowledge.n_available(lot)
+    values: dict[str, float] = {}
+    for move in moves:
+        row = lot.aisle_of(move)
+        blocked = visited | {row} if row is not None else visited
+        run = reach(geo, here, move, blocked, base=costs.edge[(here, move)]).costs()[idx]
+        total = costs.w_running * run + costs.w_terminal * geo.terminal[idx]
+        values[move] = float(fill_values(total, geo.capacity[idx], n_available)[0])
+    return values
+
+
+def action_values(
+    ctx: PlanContext, knowledge: Knowledge, orders: Sequence[Sequence[int]]
+) -> np.ndarray:
+    """Worst-case value of each vehicle action (the secure inner max), in closed form."""
+    from parksim.planners.actions import order_costs
+
+    geo, costs = ctx.geo, ctx.costs
+    idx = _unvisited(ctx, knowledge)
+    run = order_costs(geo, knowledge, orders)[:, idx]
+    total = costs.w_running * run + costs.w_terminal * geo.terminal[idx][None, :]
+    return fill_values(total, geo.capacity[idx], knowledge.n_available(ctx.lot))
+
+
+def group_min(values: np.ndarray, groups: Sequence[str]) -> dict[str, float]:
+    out: dict[str, float] = defaultdict(lambda: INF)
+    for value, group in zip(values, groups, strict=True):
+        out[group] = min(out[group], float(value))
+    return dict(out)
+
+
+def payoffs(action_costs: np.ndarray, arrangements: np.ndarray, chunk: int = 1 << 22) -> np.ndarray:
+    """``J~(a_v, a_p)`` (eq. 4) without the park-here option: the cheapest free node per pair."""
+    n_actions, n_nodes = action_costs.shape
+    out = np.empty((n_actions, arrangements.shape[0]))
+    step = max(1, chunk // max(1, n_actions * n_nodes))
+    for start in range(0, arrangements.shape[0], step):
+        block = arrangements[start : start + step]
+        masked = np.where(block[None, :, :], action_costs[:, None, :], INF)
+        out[:, start : start + step] = masked.min(axis=2) if n_nodes else INF
+    return out
+
+
+def enumerated(
+    action_costs: np.ndarray, arrangements: np.ndarray, groups: Sequence[str]
+) -> tuple[np.ndarray, dict[str, float]]:
+    """By definition: per-action ``max_p J~`` (secure) and per-group ``max_p min_a J~`` (guarded)."""
+    table = payoffs(action_costs, arrangements)
+    secure = table.max(axis=1)
+    guarded: dict[str, float] = {}
+    labels = np.array(groups)
+    for group in dict.fromkeys(groups):
+        guarded[group] = float(table[labels == group].min(axis=0).max())
+    return secure, guarded

@@ -1,0 +1,304 @@
+"""Cheapest admissible walks from where the car stands to every spot node (SPEC section 5).
+
+An admissible walk goes forward in an aisle, never U-turns, never leaves by the entrance and
+never drives an aisle twice (nor one the car has already driven in this lap). Once a car turns
+into an aisle it drives all of it, so the search runs over the connector nodes only, with each
+aisle as one jump; the costs along an aisle come out of precomputed offsets, vectorised.
+
+The search is over (node, previous node) states and does not remember the aisles a walk has
+used. That is exact as long as no relaxation would re-enter an aisle the walk already drove;
+when one would, :func:`reach` says so and redoes the search with the used aisles in the state
+(:func:`_reach_tracking_aisles`), which is exact always.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from parksim.costs import CostModel
+from parksim.lot import Lot
+
+INF = math.inf
+
+State = tuple[str, str | None]  # (node, previous node): the previous node fixes the heading
+
+
+@dataclass(frozen=True)
+class AisleGeometry:
+    """Per-lot arrays over ``lot.spot_nodes`` that turn aisle entry costs into node costs."""
+
+    lot: Lot
+    costs: CostModel
+    index: dict[str, int] = field(repr=False)
+    aisle: np.ndarray = field(repr=False)  # row of each spot node
+    from_left: np.ndarray = field(repr=False)  # running cost from the row's left connector
+    from_right: np.ndarray = field(repr=False)  # ... from its right connector
+    capacity: np.ndarray = field(repr=False)
+    terminal: np.ndarray = field(repr=False)  # J_t of each spot node
+    through: dict[tuple[int, str], float] = field(repr=False)  # aisle length entered from side
+
+    @property
+    def n(self) -> int:
+        return len(self.index)
+
+
+@lru_cache(maxsize=64)
+def geometry(lot: Lot, costs: CostModel) -> AisleGeometry:
+    cols = lot.columns
+    index = {nid: i for i, nid in enumerate(lot.spot_nodes)}
+    aisle = np.array([lot.nodes[n].row for n in lot.spot_nodes], dtype=np.int64)
+    from_left = np.zeros(len(index))
+    from_right = np.zeros(len(index))
+    through: dict[tuple[int, str], float] = {}
+    for r in range(1, lot.rows + 1):
+        row = [f"r{r}c{c}" for c in range(1, cols + 1)]
+        steps = [costs.edge[(a, b)] for a, b in zip(row, row[1:], strict=False)]
+        left = np.concatenate([[0.0], np.cumsum(steps)])
+        back = [costs.edge[(b, a)] for a, b in zip(row, row[1:], strict=False)]
+        right = np.concatenate([np.cumsum(back[::-1])[::-1], [0.0]])
+        through[(r, "L")] = float(left[-1])
+        through[(r, "R")] = float(right[0])
+        for c, nid in enumerate(row, start=1):
+            if nid in index:
+                from_left[index[nid]] = left[c - 1]
+                from_right[index[nid]] = right[c - 1]
+    capacity = np.array([lot.capacity(n) for n in lot.spot_nodes], dtype=np.int64)
+    terminal = np.array([costs.terminal[n] for n in lot.spot_nodes])
+    return AisleGeometry(lot, costs, index, aisle, from_left, from_right, capacity, terminal, through)
+
+
+@dataclass
+class Reach:
+    """Least running cost from a start to every spot node, and the walks that achieve it."""
+
+    geo: AisleGeometry
+    start: State
+    base: float  # running cost already spent to reach ``start`` (a first move)
+    # cost at the connector just before turning into aisle a from side s, and the state there
+    entry: dict[tuple[int, str], tuple[float, object]]
+    ahead: dict[str, float]  # nodes ahead in the aisle the walk starts in
+    exact_fallback: bool = False
+    invalid: set[tuple[int, str]] = field(default_factory=set)
+
+    def _entries(self) -> tuple[np.ndarray, np.ndarray]:
+        rows = self.geo.lot.rows
+        enter_left = np.full(rows + 1, INF)
+        enter_right = np.full(rows + 1, INF)
+        for (a, side), (cost, _) in self.entry.items():
+            if side == "L":
+                enter_left[a] = cost
+            else:
+                enter_right[a] = cost
+        return enter_left, enter_right
+
+    def relies_on_invalid_entry(self) -> bool:
+        """Whether some node's cheapest walk would drive an aisle twice (then search exactly)."""
+        if not self.invalid:
+            return False
+        geo = self.geo
+        enter_left, enter_right = self._entries()
+        via_left = enter_left[geo.aisle] + geo.from_left
+        via_right = enter_right[geo.aisle] + geo.from_right
+        for row, side in self.invalid:
+            in_row = geo.aisle == row
+            if side == "L":
+                used = in_row & (via_left <= via_right) & np.isfinite(via_left)
+            else:
+                used = in_row & (via_right <= via_left) & np.isfinite(via_right)
+            if used.any():
+                return True
+        return False
+
+    def costs(self) -> np.ndarray:
+        """Running cost to each spot node (``inf`` where no admissible walk gets there)."""
+        geo = self.geo
+        enter_left, enter_right = self._entries()
+        d = np.minimum(enter_left[geo.aisle] + geo.from_left, enter_right[geo.aisle] + geo.from_right)
+        for nid, cost in self.ahead.items():
+            d[geo.index[nid]] = cost
+        return d
+
+    def walk_to(self, target: str) -> list[str]:
+        """The node-level walk from the start to ``target`` (start node first)."""
+        lot = self.geo.lot
+        if target in self.ahead:
+            here, prev = self.start
+            walk = [here]
+            while walk[-1] != target:
+                walk.append(lot.next_nodes(prev, walk[-1])[0])
+                prev = walk[-2]
+            return walk
+        row = lot.nodes[target].row
+        best = None
+        for side in ("L", "R"):
+            if (row, side) in self.entry:
+                cost, chain = self.entry[(row, side)]
+                off = self.geo.from_left if side == "L" else self.geo.from_right
+                total = cost + off[self.geo.index[target]]
+                if best is None or total < best[0] - 1e-12:
+                    best = (total, side, chain)
+        if best is None:
+            raise ValueError(f"no admissible walk to {target}")
+        _, side, chain = best
+        walk = _expand_chain(lot, chain)
+        cols = lot.columns
+        col = lot.nodes[target].col
+        span = range(2, col + 1) if side == "L" else range(cols - 1, col - 1, -1)
+        walk.extend(f"r{row}c{c}" for c in span)
+        return walk
+
+
+def _expand_chain(lot: Lot, chain: object) -> list[str]:
+    """Turn a predecessor chain into the node list, start first."""
+    pieces: list[list[str]] = []
+    while chain is not None:
+        kind, payload, parent = chain  # type: ignore[misc]
+        pieces.append(payload)
+        chain = parent
+    walk: list[str] = []
+    for piece in reversed(pieces):
+        for nid in piece:
+            if not walk or walk[-1] != nid:
+                walk.append(nid)
+    return walk
+
+
+def _aisle_span(lot: Lot, row: int, side: str) -> list[str]:
+    cols = lot.columns
+    order = range(1, cols + 1) if side == "L" else range(cols, 0, -1)
+    return [f"r{row}c{c}" for c in order]
+
+
+def reach(
+    geo: AisleGeometry,
+    prev: str | None,
+    here: str,
+    blocked: frozenset[int],
+    base: float = 0.0,
+) -> Reach:
+    """Cheapest admissible walks from state (``prev`` -> ``here``), after ``base`` running cost.
+
+    ``blocked`` are the aisles the walk may not enter (those driven in this lap; when ``here`` is
+    inside an aisle that aisle too, the rest of it being driven first).
+    """
+    result = _reach_fast(geo, prev, here, blocked, base)
+    if result.relies_on_invalid_entry():
+        result = _reach_tracking_aisles(geo, prev, here, blocked, base)
+    return result
+
+
+def _start(geo: AisleGeometry, prev: str | None, here: str, base: float):
+    """Initial labels: the rest of the current aisle when starting inside one."""
+    lot, costs = geo.lot, geo.costs
+    ahead: dict[str, float] = {}
+    node = lot.nodes[here]
+    if node.kind != "spot":
+        return ahead, [(base, here, prev, ("start", [here], None), frozenset())]
+    walk, cost, cur, p = [here], base, here, prev
+    if lot.capacity(here) > 0:
+        ahead[here] = base
+    while lot.nodes[cur].kind == "spot":
+        (nxt,) = lot.next_nodes(p, cur)
+        cost += costs.edge[(cur, nxt)]
+        walk.append(nxt)
+        p, cur = cur, nxt
+        if lot.nodes[cur].kind == "spot" and lot.capacity(cur) > 0:
+            ahead[cur] = cost
+    return ahead, [(cost, cur, p, ("start", walk, None), frozenset({node.row}))]
+
+
+def _reach_fast(geo, prev, here, blocked, base) -> Reach:
+    """Search over (node, previous node) states, flagging walks that re-enter an aisle."""
+    lot, costs = geo.lot, geo.costs
+    ahead, seeds = _start(geo, prev, here, base)
+    entry: dict[tuple[int, str], tuple[float, object]] = {}
+    invalid: set[tuple[int, str]] = set()  # entries whose cheapest walk re-enters an aisle
+    best: dict[State, float] = {}
+    heap: list = []
+    counter = 0
+    for cost, cur, p, chain, used in seeds:
+        heap.append((cost, counter, cur, p, chain, used, True))
+        counter += 1
+    while heap:
+        cost, _, cur, p, chain, used, valid = heapq.heappop(heap)
+        if best.get((cur, p), INF) <= cost:
+            continue
+        best[(cur, p)] = cost
+        node = lot.nodes[cur]
+        for nxt in lot.next_nodes(p, cur):
+            nnode = lot.nodes[nxt]
+            if nnode.kind == "spot":
+                row = nnode.row
+                if row in blocked:
+                    continue
+                side = "L" if node.col == 1 else "R"
+                ok = valid and row not in used
+                if cost < entry.get((row, side), (INF, None))[0]:
+                    entry[(row, side)] = (cost, chain)
+                    if ok:
+                        invalid.discard((row, side))
+                    else:
+                        invalid.add((row, side))
+                span = _aisle_span(lot, row, side)
+                exit_cost = cost + geo.through[(row, side)]
+                heap.append(
+                    (exit_cost, counter, span[-1], span[-2], ("aisle", span, chain), used | {row}, ok)
+                )
+            else:
+                move = ("move", [cur, nxt], chain)
+                heap.append((cost + costs.edge[(cur, nxt)], counter, nxt, cur, move, used, valid))
+            counter += 1
+    result = Reach(geo, (here, prev), base, entry, ahead)
+    result.invalid = invalid
+    return result
+
+
+def _reach_tracking_aisles(geo, prev, here, blocked, base) -> Reach:
+    """Exact search with the used aisles in the state (exponential in the worst case)."""
+    lot, costs = geo.lot, geo.costs
+    ahead, seeds = _start(geo, prev, here, base)
+    entry: dict[tuple[int, str], tuple[float, object]] = {}
+    best: dict[tuple, float] = {}
+    heap: list = []
+    counter = 0
+    for cost, cur, p, chain, used in seeds:
+        heap.append((cost, counter, cur, p, chain, used))
+        counter += 1
+    while heap:
+        cost, _, cur, p, chain, used = heapq.heappop(heap)
+        key = (cur, p, used)
+        if best.get(key, INF) <= cost:
+            continue
+        best[key] = cost
+        node = lot.nodes[cur]
+        for nxt in lot.next_nodes(p, cur):
+            nnode = lot.nodes[nxt]
+            if nnode.kind == "spot":
+                row = nnode.row
+                if row in blocked or row in used:
+                    continue
+                side = "L" if node.col == 1 else "R"
+                if cost < entry.get((row, side), (INF, None))[0]:
+                    entry[(row, side)] = (cost, chain)
+                span = _aisle_span(lot, row, side)
+                heap.append(
+                    (
+                        cost + geo.through[(row, side)],
+                        counter,
+                        span[-1],
+                        span[-2],
+                        ("aisle", span, chain),
+                        used | {row},
+                    )
+                )
+            else:
+                heap.append(
+                    (cost + costs.edge[(cur, nxt)], counter, nxt, cur, ("move", [cur, nxt], chain), used)
+                )
+            counter += 1
+    return Reach(geo, (here, prev), base, entry, ahead, exact_fallback=True)

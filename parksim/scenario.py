@@ -1,0 +1,531 @@
+"""Scenario files (TOML): every key, its type, default and meaning, in one place (:data:`SCHEMA`).
+
+``parksim keys`` prints this table. A scenario is validated as it is read; each problem raises
+:class:`ScenarioError` naming the file, the key and what was expected.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import re
+import tomllib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostSettings, build_costs
+from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot
+from parksim.planners import SOLVERS, STRATEGIES, PlannerSettings
+from parksim.planners.base import PlanContext
+
+
+class ScenarioError(ValueError):
+    """A scenario (or decision state) that cannot be used; the message says why and where."""
+
+
+@dataclass(frozen=True)
+class Key:
+    kind: str  # int | float | str | bool | list[float] | list[str] | point | table
+    default: Any
+    doc: str
+    choices: tuple[str, ...] = ()
+    minimum: float | None = None
+    maximum: float | None = None
+    required: bool = False
+
+
+SCHEMA: dict[str, dict[str, Key]] = {
+    "": {
+        "name": Key("str", None, "Scenario name (defaults to the file name)."),
+        "description": Key("str", "", "Free text."),
+    },
+    "layout": {
+        "rows": Key("int", None, "Number of aisles R (the paper's horizontal lanes).", minimum=1,
+                    required=True),
+        "columns": Key("int", None, "Nodes per aisle C: two connector columns plus C-2 spot"
+                       " columns.", minimum=3, required=True),
+        "row_gap": Key("float", 1.0, "Distance between aisles (m or unit).", minimum=0),
+        "col_gap": Key("float", 1.0, "Distance between nodes along an aisle (m or unit).",
+                       minimum=0),
+        "entrance": Key("str", "bottom-right", "Corner of the lot where the entrance is.",
+                        choices=CORNERS),
+        "door": Key("point", "r1c1", "The front door: a node id, or [x, y]."),
+        "spots_per_node": Key("int", 2, "Spots at each spot node (one per side).", minimum=0,
+                              maximum=2),
+        "sides": Key("table", {}, "Per node or row ('r2c3' or 'r1'): the spot sides it has,"
+                     " 'ud', 'u' (towards row 1), 'd' or ''."),
+        "points": Key("table", {}, "Named points of interest, name = [x, y] (for costs.target)."),
+    },
+    "costs": {
+        "edge_cost": Key("str", "unit", "Running cost of an edge.", choices=tuple(RUNNING_TERMS)),
+        "terminal": Key("str", "distance", "Terminal cost of a spot's node.",
+                        choices=tuple(TERMINAL_TERMS)),
+        "target": Key("str", "door", "What the terminal cost measures to: 'door' or a point."),
+        "w_running": Key("float", 1.0, "Weight w_r of the running cost.", minimum=0),
+        "w_terminal": Key("float", 10.0, "Weight w_t of the terminal cost.", minimum=0),
+    },
+    "occupancy": {
+        "mode": Key("str", "random", "'fixed' (the spots listed in free) or 'random'.",
+                    choices=("fixed", "random")),
+        "free": Key("list[str]", [], "fixed: free spots, as spot ids ('r2c3u') or node ids"
+                    " (one free spot there; list a node twice for two)."),
+        "free_count": Key("int", None, "random: number of free spots.", minimum=0),
+        "free_fraction": Key("float", None, "random: fraction of spots free.", minimum=0,
+                             maximum=1),
+    },
+    "planner": {
+        "strategy": Key("str", "guarded", "Default strategy.", choices=STRATEGIES + ("sumo-reroute",)),
+        "solver": Key("str", "exact", "Game solver.", choices=SOLVERS),
+        "sample_actions": Key("int", 1000, "sampled: cap on |A_v|.", minimum=1),
+        "sample_arrangements": Key("int", 1000, "sampled: cap on |A_p|.", minimum=1),
+        "secure_max_actions": Key("int", 5040, "exact secure lists A_v up to this size, else"
+                                  " samples it (decision marked approximate).", minimum=1),
+        "enumerate_max_arrangements": Key("int", 2_000_000, "enumerate: refuse larger A_p.",
+                                          minimum=1),
+    },
+    "episode": {
+        "max_cycles": Key("int", 5000, "Decision cycles before an episode ends as timeout.",
+                          minimum=1),
+        "patience_s": Key("float", 120.0, "How long the ego waits (at the gate or after a lap)"
+                          " for a spot before it gives up (no_spot).", minimum=0),
+        "speed_mps": Key("float", 4.0, "Ego speed in the lot (graph backend's clock; SUMO's"
+                         " max speed).", minimum=0),
+    },
+    "traffic": {
+        "arrivals_per_hour": Key("float", 0.0, "SUMO: Poisson rate of background arrivals.",
+                                 minimum=0),
+        "stay_mean_s": Key("float", 900.0, "SUMO: mean parking time of background cars.",
+                           minimum=0),
+        "stay_distribution": Key("str", "exponential", "SUMO: parking-time distribution.",
+                                 choices=("exponential", "lognormal", "fixed")),
+        "stay_sigma": Key("float", 0.5, "SUMO: sigma of the lognormal parking time.", minimum=0),
+        "spot_choice": Key("str", "uniform", "SUMO: how a background car picks a free spot.",
+                           choices=("uniform", "door")),
+        "door_scale_m": Key("float", 30.0, "SUMO: 'door' choice weight exp(-distance/scale).",
+                            minimum=0),
+        "warmup_s": Key("float", 60.0, "SUMO: simulated time before the ego enters.", minimum=0),
+        "step_length": Key("float", 0.5, "SUMO: simulation step (s).", minimum=0),
+    },
+    "sweep": {
+        "strategies": Key("list[str]", ["guarded", "secure", "prudent", "meek", "oracle"],
+                          "Strategies compared (same occupancy per seed)."),
+        "seeds": Key("str", "0..49", "Seeds: 'A..B' (inclusive) or a count 'N' (0..N-1)."),
+        "occupancy": Key("list[float]", [0.8], "Occupied fractions to sweep (random occupancy)."),
+        "backend": Key("str", "graph", "graph or sumo.", choices=("graph", "sumo")),
+        "workers": Key("int", 1, "Local worker processes.", minimum=1),
+    },
+}
+
+
+@dataclass(frozen=True)
+class OccupancySpec:
+    mode: str = "random"
+    free: tuple[str, ...] = ()
+    free_count: int | None = None
+    free_fraction: float | None = None
+
+
+@dataclass(frozen=True)
+class EpisodeSettings:
+    max_cycles: int = 5000
+    patience_s: float = 120.0
+    speed_mps: float = 4.0
+
+
+@dataclass(frozen=True)
+class TrafficSettings:
+    arrivals_per_hour: float = 0.0
+    stay_mean_s: float = 900.0
+    stay_distribution: str = "exponential"
+    stay_sigma: float = 0.5
+    spot_choice: str = "uniform"
+    door_scale_m: float = 30.0
+    warmup_s: float = 60.0
+    step_length: float = 0.5
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    strategies: tuple[str, ...] = ("guarded", "secure", "prudent", "meek", "oracle")
+    seeds: str = "0..49"
+    occupancy: tuple[float, ...] = (0.8,)
+    backend: str = "graph"
+    workers: int = 1
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    source: str  # the file it came from (or "<inline>")
+    layout: Layout
+    costs: CostSettings
+    occupancy: OccupancySpec
+    strategy: str
+    planner: PlannerSettings
+    episode: EpisodeSettings
+    traffic: TrafficSettings
+    sweep: SweepSpec
+    digest: str  # sha256 of the scenario's content, recorded with every result
+    description: str = ""
+    raw: Mapping[str, Any] = field(default_factory=dict, repr=False)
+
+    def lot(self) -> Lot:
+        return _lot_for(self.layout)
+
+    def context(self, solver: str | None = None) -> PlanContext:
+        lot = self.lot()
+        settings = self.planner if solver is None else _replace_solver(self.planner, solver)
+        return PlanContext(lot, _costs_for(lot, self.costs), settings)
+
+    def with_occupancy(self, occupied_fraction: float) -> Scenario:
+        """The same scenario with a random occupancy of the given occupied fraction."""
+        from dataclasses import replace
+
+        spec = OccupancySpec(mode="random", free_fraction=round(1.0 - occupied_fraction, 12))
+        return replace(self, occupancy=spec)
+
+
+_LOTS: dict[Layout, Lot] = {}
+_COSTS: dict[tuple[int, CostSettings], Any] = {}
+
+
+def _lot_for(layout: Layout) -> Lot:
+    if layout not in _LOTS:
+        _LOTS[layout] = build_lot(layout)
+    return _LOTS[layout]
+
+
+def _costs_for(lot: Lot, settings: CostSettings):
+    key = (id(lot), settings)
+    if key not in _COSTS:
+        _COSTS[key] = build_costs(lot, settings)
+    return _COSTS[key]
+
+
+def _replace_solver(settings: PlannerSettings, solver: str) -> PlannerSettings:
+    from dataclasses import replace
+
+    if solver not in SOLVERS:
+        raise ScenarioError(f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
+    return replace(settings, solver=solver)
+
+
+# --- reading and validation --------------------------------------------------------------
+_NODE = re.compile(r"^r(\d+)c(\d+)$")
+_SPOT = re.compile(r"^r(\d+)c(\d+)([ud])$")
+
+
+def _where(source: str, section: str, key: str) -> str:
+    return f"{source}: {section + '.' if section else ''}{key}"
+
+
+def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
+    where = _where(source, section, key)
+
+    def fail(expected: str) -> ScenarioError:
+        return ScenarioError(f"{where}: expected {expected}, got {value!r}")
+
+    def number(v: Any, integer: bool) -> float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise fail("an integer" if integer else "a number")
+        if integer and not isinstance(v, int):
+            raise fail("an integer")
+        if not math.isfinite(v):
+            raise fail("a finite number")
+        if spec.minimum is not None and v < spec.minimum:
+            raise fail(f"a number >= {spec.minimum:g}")
+        if spec.maximum is not None and v > spec.maximum:
+            raise fail(f"a number <= {spec.maximum:g}")
+        return v
+
+    kind = spec.kind
+    if kind == "int":
+        return int(number(value, True))
+    if kind == "float":
+        return float(number(value, False))
+    if kind == "str":
+        if not isinstance(value, str):
+            raise fail("a string")
+        if spec.choices and value not in spec.choices:
+            raise fail(f"one of {', '.join(spec.choices)}")
+        return value
+    if kind == "list[str]":
+        if isinstance(value, str) or not isinstance(value, list) or not all(
+            isinstance(v, str) for v in value
+        ):
+            raise fail("a list of strings")
+        return tuple(value)
+    if kind == "list[float]":
+        if not isinstance(value, list) or not value:
+            raise fail("a non-empty list of numbers")
+        return tuple(float(number(v, False)) for v in value)
+    if kind == "point":
+        if isinstance(value, str):
+            return value
+        if (
+            isinstance(value, list)
+            and len(value) == 2
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+            and all(math.isfinite(v) for v in value)
+        ):
+            return (float(value[0]), float(value[1]))
+        raise fail("a node id or [x, y]")
+    if kind == "table":
+        if not isinstance(value, dict):
+            raise fail("a table")
+        return value
+    raise AssertionError(kind)
+
+
+def _section(source: str, data: Mapping[str, Any], name: str) -> dict[str, Any]:
+    schema = SCHEMA[name]
+    raw = data if name == "" else data.get(name, {})
+    if not isinstance(raw, dict):
+        raise ScenarioError(f"{source}: {name}: expected a table, got {raw!r}")
+    known = set(schema) | (set(SCHEMA) - {""} if name == "" else set())
+    unknown = sorted(set(raw) - known)
+    if unknown:
+        where = f"{name}." if name else ""
+        raise ScenarioError(
+            f"{source}: unknown key {where}{unknown[0]} (known: {', '.join(sorted(known))})"
+        )
+    out = {}
+    for key, spec in schema.items():
+        if key in raw:
+            out[key] = _check(source, name, key, spec, raw[key])
+        elif spec.required:
+            raise ScenarioError(f"{_where(source, name, key)}: missing ({spec.doc})")
+        else:
+            out[key] = spec.default
+    return out
+
+
+def _layout(source: str, raw: dict[str, Any]) -> Layout:
+    rows, cols = raw["rows"], raw["columns"]
+    door = raw["door"]
+    if isinstance(door, str):
+        m = _NODE.match(door)
+        if not m or not (1 <= int(m[1]) <= rows and 1 <= int(m[2]) <= cols):
+            raise ScenarioError(
+                f"{source}: layout.door: expected a node id of the {rows}x{cols} lot"
+                f" (r1c1..r{rows}c{cols}) or [x, y], got {door!r}"
+            )
+        door = ((int(m[2]) - 1) * raw["col_gap"], (int(m[1]) - 1) * raw["row_gap"])
+    else:
+        width, depth = (cols - 1) * raw["col_gap"], (rows - 1) * raw["row_gap"]
+        margin = max(raw["col_gap"], raw["row_gap"]) * 10
+        if not (-margin <= door[0] <= width + margin and -margin <= door[1] <= depth + margin):
+            raise ScenarioError(
+                f"{source}: layout.door: expected a point near the lot (x in"
+                f" [{-margin:g}, {width + margin:g}], y in [{-margin:g}, {depth + margin:g}]),"
+                f" got {list(door)}"
+            )
+    for what in ("row_gap", "col_gap"):
+        if raw[what] <= 0:
+            raise ScenarioError(f"{source}: layout.{what}: expected a number > 0, got {raw[what]!r}")
+    sides = {}
+    for key, value in raw["sides"].items():
+        if isinstance(value, bool) or not isinstance(value, (str, int)):
+            raise ScenarioError(
+                f"{source}: layout.sides.{key}: expected 'ud', 'u', 'd', '' or 0-2, got {value!r}"
+            )
+        if isinstance(value, int):
+            if value not in (0, 1, 2):
+                raise ScenarioError(
+                    f"{source}: layout.sides.{key}: expected 0, 1 or 2 spots, got {value!r}"
+                )
+            value = {0: "", 1: "u", 2: "ud"}[value]
+        sides[key] = value
+    points = {}
+    for name, value in raw["points"].items():
+        points[name] = _check(source, "layout.points", name, Key("point", None, ""), value)
+        if isinstance(points[name], str):
+            raise ScenarioError(f"{source}: layout.points.{name}: expected [x, y], got {value!r}")
+    try:
+        return Layout(
+            rows=rows,
+            columns=cols,
+            row_gap=raw["row_gap"],
+            col_gap=raw["col_gap"],
+            entrance=raw["entrance"],
+            door=door,
+            spots_per_node=raw["spots_per_node"],
+            sides=tuple(sorted(sides.items())),
+            points=tuple(sorted(points.items())),
+        )
+    except LayoutError as err:
+        raise ScenarioError(f"{source}: {err}") from None
+
+
+def _occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
+    spec = OccupancySpec(raw["mode"], raw["free"], raw["free_count"], raw["free_fraction"])
+    if spec.mode == "fixed":
+        if spec.free_count is not None or spec.free_fraction is not None:
+            raise ScenarioError(
+                f"{source}: occupancy: mode 'fixed' takes 'free', not free_count/free_fraction"
+            )
+        resolve_free_spots(lot, spec.free, source)
+    else:
+        if spec.free:
+            raise ScenarioError(f"{source}: occupancy.free: only for mode = 'fixed'")
+        if spec.free_count is not None and spec.free_fraction is not None:
+            raise ScenarioError(
+                f"{source}: occupancy: give free_count or free_fraction, not both"
+            )
+        if spec.free_count is not None and spec.free_count > lot.n_spots:
+            raise ScenarioError(
+                f"{source}: occupancy.free_count: expected at most {lot.n_spots} (the lot's"
+                f" spots), got {spec.free_count}"
+            )
+        if spec.free_count is None and spec.free_fraction is None:
+            spec = OccupancySpec("random", (), None, 0.2)
+    return spec
+
+
+def resolve_free_spots(lot: Lot, free: tuple[str, ...], source: str = "<occupancy>") -> frozenset[str]:
+    """Spot ids of a fixed occupancy; a node id names its next spot not yet listed."""
+    spots = {s.id for s in lot.spots}
+    chosen: list[str] = []
+    for item in free:
+        if item in spots:
+            if item in chosen:
+                raise ScenarioError(f"{source}: occupancy.free: spot {item} is listed twice")
+            chosen.append(item)
+        elif item in lot.nodes and lot.nodes[item].kind == "spot":
+            left = [f"{item}{s}" for s in lot.nodes[item].sides if f"{item}{s}" not in chosen]
+            if not left:
+                raise ScenarioError(
+                    f"{source}: occupancy.free: node {item} holds {lot.capacity(item)} spot(s),"
+                    f" listed more often than that"
+                )
+            chosen.append(left[0])
+        else:
+            raise ScenarioError(
+                f"{source}: occupancy.free: {item!r} is not a spot or spot node of the lot"
+            )
+    return frozenset(chosen)
+
+
+def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: str = "") -> Scenario:
+    """Build a scenario from parsed TOML (or JSON) data, validating every key."""
+    if not isinstance(data, Mapping):
+        raise ScenarioError(f"{source}: expected a table of sections, got {type(data).__name__}")
+    top = _section(source, data, "")
+    for name in SCHEMA:
+        if name:
+            _section(source, data, name)  # unknown keys and types, before anything is built
+    if "layout" not in data:
+        raise ScenarioError(f"{source}: layout: missing (the [layout] table with rows, columns)")
+    layout = _layout(source, _section(source, data, "layout"))
+    lot = _lot_for(layout)
+    costs_raw = _section(source, data, "costs")
+    costs = CostSettings(**costs_raw)
+    try:
+        build_costs(lot, costs)
+    except ValueError as err:
+        raise ScenarioError(f"{source}: {err}") from None
+    planner_raw = _section(source, data, "planner")
+    strategy = planner_raw.pop("strategy")
+    sweep_raw = _section(source, data, "sweep")
+    for s in sweep_raw["strategies"]:
+        if s not in STRATEGIES + ("sumo-reroute",):
+            raise ScenarioError(
+                f"{source}: sweep.strategies: unknown strategy {s!r}; choose from"
+                f" {', '.join(STRATEGIES + ('sumo-reroute',))}"
+            )
+    for occ in sweep_raw["occupancy"]:
+        if not 0 <= occ <= 1:
+            raise ScenarioError(f"{source}: sweep.occupancy: expected fractions in [0, 1], got {occ}")
+    try:
+        parse_seeds(sweep_raw["seeds"])
+    except ValueError as err:
+        raise ScenarioError(f"{source}: sweep.seeds: {err}") from None
+    if not digest:
+        digest = hashlib.sha256(repr(sorted(_flatten(data))).encode()).hexdigest()
+    return Scenario(
+        name=top["name"] or Path(source).stem,
+        source=source,
+        layout=layout,
+        costs=costs,
+        occupancy=_occupancy(source, _section(source, data, "occupancy"), lot),
+        strategy=strategy,
+        planner=PlannerSettings(**planner_raw),
+        episode=EpisodeSettings(**_section(source, data, "episode")),
+        traffic=TrafficSettings(**_section(source, data, "traffic")),
+        sweep=SweepSpec(
+            strategies=sweep_raw["strategies"],
+            seeds=sweep_raw["seeds"],
+            occupancy=sweep_raw["occupancy"],
+            backend=sweep_raw["backend"],
+            workers=sweep_raw["workers"],
+        ),
+        digest=digest,
+        description=top["description"],
+        raw=data,
+    )
+
+
+def _flatten(data: Any, prefix: str = "") -> list[tuple[str, str]]:
+    if isinstance(data, Mapping):
+        out = []
+        for k, v in data.items():
+            out.extend(_flatten(v, f"{prefix}.{k}" if prefix else str(k)))
+        return out
+    return [(prefix, repr(data))]
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file."""
+    path = Path(path)
+    if not path.exists():
+        raise ScenarioError(f"{path}: no such scenario file")
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a directory, expected a scenario file (.toml)")
+    content = path.read_bytes()
+    try:
+        data = tomllib.loads(content.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not UTF-8 text") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(f"{path}: malformed TOML: {err}") from None
+    return parse_scenario(data, str(path), hashlib.sha256(content).hexdigest())
+
+
+def parse_seeds(text: str | int) -> list[int]:
+    """'A..B' (inclusive), 'N' (0..N-1), or 'a,b,c'."""
+    if isinstance(text, int) and not isinstance(text, bool):
+        if text < 1:
+            raise ValueError(f"expected a positive count, got {text}")
+        return list(range(text))
+    text = str(text).strip()
+    if m := re.fullmatch(r"(\d+)\s*\.\.\s*(\d+)", text):
+        a, b = int(m[1]), int(m[2])
+        if b < a:
+            raise ValueError(f"expected A..B with A <= B, got {text!r}")
+        return list(range(a, b + 1))
+    if re.fullmatch(r"\d+", text):
+        n = int(text)
+        if n < 1:
+            raise ValueError(f"expected a positive count, got {text!r}")
+        return list(range(n))
+    if re.fullmatch(r"\d+(\s*,\s*\d+)*", text):
+        return [int(s) for s in text.split(",")]
+    raise ValueError(f"expected 'A..B', a count 'N' or 'a,b,c', got {text!r}")
+
+
+def keys_table() -> str:
+    """The schema as a readable table (``parksim keys``)."""
+    lines = []
+    for section, keys in SCHEMA.items():
+        lines.append(f"[{section}]" if section else "(top level)")
+        for key, spec in keys.items():
+            default = "required" if spec.required else f"default {spec.default!r}"
+            choices = f" One of: {', '.join(spec.choices)}." if spec.choices else ""
+            lines.append(f"  {key:<28} {spec.kind:<11} {default}. {spec.doc}{choices}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+Validator = Callable[[Any], Any]
