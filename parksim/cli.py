@@ -1,0 +1,161 @@
+"""The ``parksim`` command line.
+
+Bad input (a missing file, a malformed scenario or state, an unknown strategy) ends with one
+line on standard error naming the problem and exit code 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from parksim import __version__
+
+EXIT_BAD_INPUT = 2
+
+
+class BadInput(ValueError):
+    """Raised by a command for input it cannot use."""
+
+
+def _bad_input_types() -> tuple[type[BaseException], ...]:
+    from parksim.planners import UnknownStrategy
+    from parksim.scenario import ScenarioError
+    from parksim.state import StateError
+
+    return (BadInput, ScenarioError, StateError, UnknownStrategy)
+
+
+# --- run ---------------------------------------------------------------------------------
+def _summary(record) -> str:
+    lines = [
+        f"scenario   {record.scenario} ({record.backend} backend, seed {record.seed})",
+        f"strategy   {record.strategy}" + (f" (solver {record.solver})" if record.solver else ""),
+        f"lot        {record.n_spots} spots, {record.free_at_entry} free when the ego entered",
+        f"outcome    {record.outcome}" + (f" at {record.parked_node}" if record.parked_node else ""),
+    ]
+    if record.outcome == "parked":
+        lines += [
+            f"cost       {record.cost:.2f} (running {record.cost_running:.2f},"
+            f" terminal {record.cost_terminal:.2f})",
+            f"oracle     {record.oracle_cost:.2f} (regret {record.regret:.2f})",
+        ]
+    lines += [
+        f"driven     {record.drive_m:.1f} m in {record.cycles} cycles,"
+        f" search time {record.search_time_s:.1f} s, walk {record.walk_m:.1f} m",
+        f"planner    {record.planner_ms_mean:.3f} ms mean, {record.planner_ms_max:.3f} ms max"
+        + (" (approximate: sampled action sets)" if record.approximate else ""),
+        f"path       {' '.join(record.path)}",
+    ]
+    if record.error:
+        lines.append(f"error      {record.error}")
+    return "\n".join(lines)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from parksim.episode import run_episode
+    from parksim.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    options = {"gui": True} if getattr(args, "gui", False) else {}
+    record = run_episode(scenario, args.strategy, args.seed, args.backend, args.solver, **options)
+    if args.plot:
+        from parksim.plot import plot_episode
+
+        plot_episode(scenario, record, args.plot)
+    if args.json:
+        print(json.dumps(record.to_json(), indent=2))
+    else:
+        print(_summary(record))
+        if args.plot:
+            print(f"picture    {args.plot}")
+    return 0
+
+
+# --- decide ------------------------------------------------------------------------------
+def cmd_decide(args: argparse.Namespace) -> int:
+    from parksim.state import decide_from_json
+
+    if args.state == "-":
+        text, source = sys.stdin.read(), "<stdin>"
+    else:
+        path = Path(args.state)
+        if not path.is_file():
+            raise BadInput(f"{path}: no such state file")
+        text, source = path.read_text(encoding="utf-8"), str(path)
+    print(json.dumps(decide_from_json(text, source), indent=2))
+    return 0
+
+
+def cmd_keys(args: argparse.Namespace) -> int:
+    from parksim.scenario import keys_table
+
+    print(keys_table())
+    return 0
+
+
+def _add_core(sub: argparse._SubParsersAction) -> None:
+    from parksim.planners import SOLVERS, STRATEGIES
+
+    run = sub.add_parser("run", help="run one episode and print a summary")
+    run.add_argument("scenario", help="scenario file (.toml)")
+    run.add_argument("--strategy", help=f"one of {', '.join(STRATEGIES)}, sumo-reroute")
+    run.add_argument("--solver", choices=SOLVERS, help="game solver (default: the scenario's)")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--backend", choices=("graph", "sumo"), default="graph")
+    run.add_argument("--gui", action="store_true", help="sumo backend: watch in sumo-gui (traci)")
+    run.add_argument("--json", action="store_true", help="print the result record as JSON")
+    run.add_argument("--plot", metavar="FILE.png", help="draw the lot, the path and the spot")
+    run.set_defaults(func=cmd_run)
+
+    decide = sub.add_parser("decide", help="answer one decision for a knowledge state (JSON)")
+    decide.add_argument("state", help="state file (.json), or - for standard input")
+    decide.set_defaults(func=cmd_decide)
+
+    keys = sub.add_parser("keys", help="list every scenario key with its default and meaning")
+    keys.set_defaults(func=cmd_keys)
+
+
+# Modules that add subcommands: each has ``register(subparsers)``.
+EXTENSIONS: tuple[str, ...] = ("parksim.sumo.cli", "parksim.experiments.cli")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    import importlib
+
+    parser = argparse.ArgumentParser(
+        prog="parksim", description="Parking search with limited lot information."
+    )
+    parser.add_argument("--version", action="version", version=f"parksim {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+    _add_core(sub)
+    for name in EXTENSIONS:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as err:
+            if err.name and name.startswith(err.name):
+                continue  # that part of parksim is not there
+            raise
+        register: Callable = module.register
+        register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except _bad_input_types() as err:
+        print(f"parksim: error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("parksim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,88 @@
+"""Pictures of an episode, drawn like the paper's figures: aisles, spots (free or taken), the
+door, the entrance, the ego's path and the spot it took, with the cost in the title."""
+
+from __future__ import annotations
+
+from collections.abc import Collection
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+from parksim.occupancy import draw_free_spots  # noqa: E402
+from parksim.record import EpisodeResult  # noqa: E402
+from parksim.scenario import Scenario  # noqa: E402
+
+FREE, TAKEN, PATH, TOOK = "#4caf50", "#9e9e9e", "#d32f2f", "#1565c0"
+
+
+def plot_episode(
+    scenario: Scenario,
+    record: EpisodeResult,
+    out: str | Path,
+    free_spots: Collection[str] | None = None,
+) -> Path:
+    """Draw ``record`` on its lot and write a PNG; returns the path written."""
+    lot = scenario.lot()
+    if free_spots is None:
+        free_spots = draw_free_spots(lot, scenario.occupancy, record.seed)
+    lay = lot.layout
+    width, depth = lay.col_gap * 0.9, min(lay.row_gap * 0.32, lay.col_gap * 2.0)
+    fig_w = min(16.0, max(6.0, lot.columns * 0.45))
+    fig_h = min(12.0, max(3.5, lot.rows * 1.3 + 1.5))
+    fig, ax = plt.subplots(figsize=(fig_w, fig_h))
+    for r in range(1, lot.rows + 1):
+        a, b = lot.nodes[f"r{r}c1"], lot.nodes[f"r{r}c{lot.columns}"]
+        ax.plot([a.x, b.x], [a.y, b.y], color="#cfd8dc", lw=3, zorder=1)
+    for c in (1, lot.columns):
+        a, b = lot.nodes[f"r1c{c}"], lot.nodes[f"r{lot.rows}c{c}"]
+        ax.plot([a.x, b.x], [a.y, b.y], color="#cfd8dc", lw=3, zorder=1)
+    corner = lot.nodes[lot.entrance_corner]
+    gate = lot.nodes["entrance"]
+    ax.plot([corner.x, gate.x], [corner.y, gate.y], color="#cfd8dc", lw=3, zorder=1)
+    for spot in lot.spots:
+        node = lot.nodes[spot.node]
+        offset = -1 if spot.side == "u" else 1  # row 1 is drawn on top (y axis inverted)
+        y0 = node.y + offset * (0.12 * lay.row_gap) + (-depth if offset < 0 else 0)
+        colour = FREE if spot.id in free_spots else TAKEN
+        edge = TOOK if record.parked_node == spot.node else "white"
+        ax.add_patch(
+            Rectangle((node.x - width / 2, y0), width, depth, facecolor=colour, edgecolor=edge,
+                      lw=2 if edge == TOOK else 0.5, zorder=2)
+        )
+    xs = [lot.nodes[n].x for n in record.path]
+    ys = [lot.nodes[n].y for n in record.path]
+    if len(xs) > 1:
+        ax.plot(xs, ys, color=PATH, lw=2, zorder=3, label="ego path")
+        for i in range(len(xs) - 1):
+            if i % max(1, len(xs) // 25) == 0:
+                ax.annotate("", xy=(xs[i + 1], ys[i + 1]), xytext=(xs[i], ys[i]),
+                            arrowprops=dict(arrowstyle="->", color=PATH, lw=1.5), zorder=4)
+    if record.parked_node:
+        p = lot.nodes[record.parked_node]
+        ax.plot(p.x, p.y, "o", color=TOOK, ms=9, zorder=5, label=f"parked at {record.parked_node}")
+    ax.plot(*lot.door, "*", color="#1e88e5", ms=18, zorder=5, label="door")
+    ax.plot(gate.x, gate.y, ">", color="black", ms=10, zorder=5, label="entrance")
+    ax.add_patch(Rectangle((0, 0), 0, 0, facecolor=FREE, label="free spot"))
+    ax.add_patch(Rectangle((0, 0), 0, 0, facecolor=TAKEN, label="taken spot"))
+    ax.set_aspect("equal")
+    ax.invert_yaxis()
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    if record.outcome == "parked":
+        title = (f"{record.scenario}: {record.strategy}, cost {record.cost:.1f}"
+                 f" (running {record.cost_running:.1f} + walk term {record.cost_terminal:.1f}),"
+                 f" oracle {record.oracle_cost:.1f}")
+    else:
+        title = f"{record.scenario}: {record.strategy}, {record.outcome}"
+    ax.set_title(title, fontsize=10)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=6, fontsize=8, frameon=False)
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
