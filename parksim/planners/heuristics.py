@@ -3,6 +3,10 @@
 All of them sense only what the car passes and drive only admissible walks. The aisle a
 heuristic heads for is reached by the cheapest admissible walk; inside an aisle the only move is
 forward. "Door order" means the aisles sorted by how near they come to the door.
+
+The heuristics that pass free spots (prudent, optimistic) read the lot's counter as the paper's
+car does: they never pass a free spot when the counter says no other free spot is left in the
+nodes still ahead (``n_a = 0``), since with no U-turns the passed spot is gone for this lap.
 """
 
 from __future__ import annotations
@@ -104,7 +108,7 @@ class PrudentPlanner:
         lot, costs = self.ctx.lot, self.ctx.costs
         door_aisle = aisles_by_door(lot)[0]
         if knowledge.free_here() > 0:
-            if lot.aisle_of(knowledge.here) != door_aisle:
+            if lot.aisle_of(knowledge.here) != door_aisle or knowledge.n_available(lot) == 0:
                 return _park_here(self.ctx, knowledge)
             passed = [
                 n
@@ -130,7 +134,8 @@ class OptimisticPlanner:
         door_aisle = aisles_by_door(lot)[0]
         door_end = min(lot.aisle_nodes(door_aisle), key=lambda n: (costs.terminal[n], n))
         reached = door_end in knowledge.path or knowledge.lap_start > 0
-        if knowledge.free_here() > 0 and reached:
+        last_chance = knowledge.n_available(lot) == 0
+        if knowledge.free_here() > 0 and (reached or last_chance):
             return _park_here(self.ctx, knowledge)
         return _drive(self.ctx, knowledge, _next_in_door_order(lot, knowledge))
 

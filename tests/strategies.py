@@ -1,0 +1,79 @@
+"""Hypothesis strategies: random small lots and states reached by legal driving."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from hypothesis import strategies as st
+
+from parksim.costs import CostModel, CostSettings, build_costs
+from parksim.knowledge import Knowledge
+from parksim.lot import CORNERS, Layout, Lot, build_lot
+from parksim.planners import PlanContext, PlannerSettings
+from parksim.planners.base import directions
+
+
+@dataclass(frozen=True)
+class LotState:
+    """A random lot, its true free spots, and the ego's knowledge after some legal driving."""
+
+    lot: Lot
+    costs: CostModel
+    free_spots: frozenset[str]
+    free_at: dict[str, int]
+    knowledge: Knowledge
+
+    def context(self, solver: str = "exact") -> PlanContext:
+        return PlanContext(self.lot, self.costs, PlannerSettings(solver=solver))
+
+
+@st.composite
+def lots(draw, max_rows: int = 4, max_columns: int = 8) -> tuple[Lot, CostModel]:
+    rows = draw(st.integers(1, max_rows))
+    columns = draw(st.integers(3, max_columns))
+    spot_nodes = [f"r{r}c{c}" for r in range(1, rows + 1) for c in range(2, columns)]
+    sides = draw(
+        st.dictionaries(st.sampled_from(spot_nodes), st.sampled_from(["u", "d", "", "ud"]),
+                        max_size=len(spot_nodes))
+    )
+    layout = Layout(
+        rows=rows,
+        columns=columns,
+        row_gap=draw(st.sampled_from([1.0, 5.0, 19.0])),
+        col_gap=draw(st.sampled_from([1.0, 2.5, 2.7])),
+        entrance=draw(st.sampled_from(CORNERS)),
+        door=(draw(st.floats(-0.2, 1.2)), draw(st.floats(-0.2, 1.2))),
+        sides=tuple(sorted(sides.items())),
+    )
+    width, depth = (columns - 1) * layout.col_gap, max(1, rows - 1) * layout.row_gap
+    layout = replace(layout, door=(layout.door[0] * width, layout.door[1] * depth))
+    lot = build_lot(layout)
+    settings = CostSettings(
+        edge_cost=draw(st.sampled_from(["unit", "euclidean"])),
+        w_running=draw(st.sampled_from([1.0, 0.5, 2.0])),
+        w_terminal=draw(st.sampled_from([10.0, 1.0, 0.2])),
+    )
+    return lot, build_costs(lot, settings)
+
+
+@st.composite
+def lot_states(draw, max_rows: int = 4, max_columns: int = 8, max_free: int | None = None,
+               min_free: int = 0) -> LotState:
+    """A state reached by legal driving (random completable moves) on a random lot."""
+    lot, costs = draw(lots(max_rows, max_columns))
+    spot_ids = [s.id for s in lot.spots]
+    high = len(spot_ids) if max_free is None else min(max_free, len(spot_ids))
+    count = draw(st.integers(min(min_free, high), high))
+    free = frozenset(draw(st.permutations(spot_ids))[:count]) if spot_ids else frozenset()
+    spot_node = {s.id: s.node for s in lot.spots}
+    free_at: dict[str, int] = {}
+    for spot in free:
+        free_at[spot_node[spot]] = free_at.get(spot_node[spot], 0) + 1
+    knowledge = Knowledge.at_entrance(len(free))
+    for choice in draw(st.lists(st.integers(0, 1), max_size=40)):
+        moves = directions(lot, knowledge)
+        if not moves:
+            break
+        move = moves[choice % len(moves)]
+        knowledge = knowledge.arrive(move, free_at.get(move, 0), len(free))
+    return LotState(lot, costs, free, free_at, knowledge)
