@@ -11,6 +11,7 @@ from parksim.knowledge import Knowledge
 from parksim.lot import CORNERS, Layout, Lot, build_lot
 from parksim.planners import PlanContext, PlannerSettings
 from parksim.planners.base import directions
+from parksim.scenario import Scenario, parse_scenario
 
 
 @dataclass(frozen=True)
@@ -77,3 +78,18 @@ def lot_states(draw, max_rows: int = 4, max_columns: int = 8, max_free: int | No
         move = moves[choice % len(moves)]
         knowledge = knowledge.arrive(move, free_at.get(move, 0), len(free))
     return LotState(lot, costs, free, free_at, knowledge)
+
+
+def scenario_of(state: LotState) -> Scenario:
+    """The state's lot and free spots as a fixed-occupancy scenario."""
+    lot = state.lot
+    lay = lot.layout
+    data = {
+        "layout": {"rows": lay.rows, "columns": lay.columns, "row_gap": lay.row_gap,
+                   "col_gap": lay.col_gap, "entrance": lay.entrance, "door": list(lot.door),
+                   "sides": dict(lay.sides)},
+        "costs": {"edge_cost": state.costs.settings.edge_cost,
+                  "w_running": state.costs.w_running, "w_terminal": state.costs.w_terminal},
+        "occupancy": {"mode": "fixed", "free": sorted(state.free_spots)},
+    }
+    return parse_scenario(data, "<generated>")

@@ -8,8 +8,7 @@ import pytest
 from hypothesis import given, settings
 
 from parksim.episode import run_episode, run_graph_episode
-from parksim.scenario import parse_scenario
-from tests.strategies import lot_states
+from tests.strategies import lot_states, scenario_of
 
 
 def test_prudent_on_the_papers_ivb_lot_passes_the_top_aisles_spot(paper_ivb):
@@ -56,24 +55,10 @@ def test_random_is_reproducible_from_the_seed(paper_ivc):
 HEURISTICS = ["prudent", "meek", "optimistic", "pick-a-row", "random", "oracle"]
 
 
-def _scenario(state) -> object:
-    lot = state.lot
-    lay = lot.layout
-    data = {
-        "layout": {"rows": lay.rows, "columns": lay.columns, "row_gap": lay.row_gap,
-                   "col_gap": lay.col_gap, "entrance": lay.entrance, "door": list(lot.door),
-                   "sides": dict(lay.sides)},
-        "costs": {"edge_cost": state.costs.settings.edge_cost,
-                  "w_running": state.costs.w_running, "w_terminal": state.costs.w_terminal},
-        "occupancy": {"mode": "fixed", "free": sorted(state.free_spots)},
-    }
-    return parse_scenario(data, "<generated>")
-
-
 @settings(max_examples=60, deadline=None)
 @given(lot_states(max_rows=4, max_columns=7, min_free=1))
 def test_heuristics_park_whenever_a_spot_is_free_and_never_beat_the_oracle(state):
-    scenario = _scenario(state)
+    scenario = scenario_of(state)
     for strategy in HEURISTICS:
         record = run_graph_episode(scenario, strategy, 0)
         assert record.outcome == "parked", strategy
