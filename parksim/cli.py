@@ -35,7 +35,8 @@ def _summary(record) -> str:
         f"scenario   {record.scenario} ({record.backend} backend, seed {record.seed})",
         f"strategy   {record.strategy}" + (f" (solver {record.solver})" if record.solver else ""),
         f"lot        {record.n_spots} spots, {record.free_at_entry} free when the ego entered",
-        f"outcome    {record.outcome}" + (f" at {record.parked_node}" if record.parked_node else ""),
+        f"outcome    {record.outcome}"
+        + (f" at {record.parked_node}" if record.parked_node else ""),
     ]
     if record.outcome == "parked":
         lines += [

@@ -79,7 +79,8 @@ class CostModel:
 def build_costs(lot: Lot, settings: CostSettings) -> CostModel:
     if settings.edge_cost not in RUNNING_TERMS:
         raise ValueError(
-            f"costs.edge_cost must be one of {', '.join(RUNNING_TERMS)} (got {settings.edge_cost!r})"
+            f"costs.edge_cost must be one of {', '.join(RUNNING_TERMS)}"
+            f" (got {settings.edge_cost!r})"
         )
     if settings.terminal not in TERMINAL_TERMS:
         raise ValueError(

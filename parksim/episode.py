@@ -50,7 +50,9 @@ def run_episode(
     raise ValueError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
 
 
-def timed_decide(planner: Planner, knowledge: Knowledge, rng: np.random.Generator, times: list[float]):
+def timed_decide(
+    planner: Planner, knowledge: Knowledge, rng: np.random.Generator, times: list[float]
+):
     start = time.perf_counter()
     decision = planner.decide(knowledge, rng)
     times.append((time.perf_counter() - start) * 1000.0)
@@ -99,8 +101,12 @@ def finish_record(
             cost_running=running,
             cost_terminal=costs.terminal[parked],
             cost=costs.total(running, parked),
-            walk_m=lot.distance_to(parked, lot.door if costs.settings.target == "door" else dict(
-                lot.layout.points)[costs.settings.target]),
+            walk_m=lot.distance_to(
+                parked,
+                lot.door
+                if costs.settings.target == "door"
+                else dict(lot.layout.points)[costs.settings.target],
+            ),
         )
         if not math.isnan(fields.get("oracle_cost", math.nan)):
             fields["regret"] = fields["cost"] - fields["oracle_cost"]

@@ -64,7 +64,9 @@ class Layout:
                 f"layout.entrance must be one of {', '.join(CORNERS)} (got {self.entrance!r})"
             )
         if self.spots_per_node not in (0, 1, 2):
-            raise LayoutError(f"layout.spots_per_node must be 0, 1 or 2 (got {self.spots_per_node})")
+            raise LayoutError(
+                f"layout.spots_per_node must be 0, 1 or 2 (got {self.spots_per_node})"
+            )
         for key, value in self.sides:
             if value not in ("ud", "du", "u", "d", ""):
                 raise LayoutError(

@@ -50,8 +50,15 @@ def plot_episode(
         colour = FREE if spot.id in free_spots else TAKEN
         edge = TOOK if record.parked_node == spot.node else "white"
         ax.add_patch(
-            Rectangle((node.x - width / 2, y0), width, depth, facecolor=colour, edgecolor=edge,
-                      lw=2 if edge == TOOK else 0.5, zorder=2)
+            Rectangle(
+                (node.x - width / 2, y0),
+                width,
+                depth,
+                facecolor=colour,
+                edgecolor=edge,
+                lw=2 if edge == TOOK else 0.5,
+                zorder=2,
+            )
         )
     xs = [lot.nodes[n].x for n in record.path]
     ys = [lot.nodes[n].y for n in record.path]
@@ -59,8 +66,13 @@ def plot_episode(
         ax.plot(xs, ys, color=PATH, lw=2, zorder=3, label="ego path")
         for i in range(len(xs) - 1):
             if i % max(1, len(xs) // 25) == 0:
-                ax.annotate("", xy=(xs[i + 1], ys[i + 1]), xytext=(xs[i], ys[i]),
-                            arrowprops=dict(arrowstyle="->", color=PATH, lw=1.5), zorder=4)
+                ax.annotate(
+                    "",
+                    xy=(xs[i + 1], ys[i + 1]),
+                    xytext=(xs[i], ys[i]),
+                    arrowprops=dict(arrowstyle="->", color=PATH, lw=1.5),
+                    zorder=4,
+                )
     if record.parked_node:
         p = lot.nodes[record.parked_node]
         ax.plot(p.x, p.y, "o", color=TOOK, ms=9, zorder=5, label=f"parked at {record.parked_node}")
@@ -73,9 +85,11 @@ def plot_episode(
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     if record.outcome == "parked":
-        title = (f"{record.scenario}: {record.strategy}, cost {record.cost:.1f}"
-                 f" (running {record.cost_running:.1f} + walk term {record.cost_terminal:.1f}),"
-                 f" oracle {record.oracle_cost:.1f}")
+        title = (
+            f"{record.scenario}: {record.strategy}, cost {record.cost:.1f}"
+            f" (running {record.cost_running:.1f} + walk term {record.cost_terminal:.1f}),"
+            f" oracle {record.oracle_cost:.1f}"
+        )
     else:
         title = f"{record.scenario}: {record.strategy}, {record.outcome}"
     ax.set_title(title, fontsize=10)

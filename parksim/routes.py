@@ -41,10 +41,37 @@ class AisleGeometry:
     capacity: np.ndarray = field(repr=False)
     terminal: np.ndarray = field(repr=False)  # J_t of each spot node
     through: dict[tuple[int, str], float] = field(repr=False)  # aisle length entered from side
+    # for each (node, previous node) state off the aisles' interiors, what the search may do:
+    # ("aisle", row, side, exit node, last interior node, cost) or ("move", next node, cost)
+    transitions: dict[State, tuple[tuple, ...]] = field(repr=False, default_factory=dict)
 
     @property
     def n(self) -> int:
         return len(self.index)
+
+    def moves(self, cur: str, prev: str | None) -> tuple[tuple, ...]:
+        key = (cur, prev)
+        found = self.transitions.get(key)
+        if found is None:
+            found = self.transitions[key] = _transitions(self, cur, prev)
+        return found
+
+
+def _transitions(geo: AisleGeometry, cur: str, prev: str | None) -> tuple[tuple, ...]:
+    lot, costs = geo.lot, geo.costs
+    out = []
+    node = lot.nodes[cur]
+    for nxt in lot.next_nodes(prev, cur):
+        nnode = lot.nodes[nxt]
+        if nnode.kind == "spot":
+            side = "L" if node.col == 1 else "R"
+            span = _aisle_span(lot, nnode.row, side)
+            out.append(
+                ("aisle", nnode.row, side, span[-1], span[-2], geo.through[(nnode.row, side)])
+            )
+        else:
+            out.append(("move", nxt, costs.edge[(cur, nxt)]))
+    return tuple(out)
 
 
 @lru_cache(maxsize=64)
@@ -69,7 +96,9 @@ def geometry(lot: Lot, costs: CostModel) -> AisleGeometry:
                 from_right[index[nid]] = right[c - 1]
     capacity = np.array([lot.capacity(n) for n in lot.spot_nodes], dtype=np.int64)
     terminal = np.array([costs.terminal[n] for n in lot.spot_nodes])
-    return AisleGeometry(lot, costs, index, aisle, from_left, from_right, capacity, terminal, through)
+    return AisleGeometry(
+        lot, costs, index, aisle, from_left, from_right, capacity, terminal, through
+    )
 
 
 @dataclass
@@ -118,7 +147,9 @@ class Reach:
         """Running cost to each spot node (``inf`` where no admissible walk gets there)."""
         geo = self.geo
         enter_left, enter_right = self._entries()
-        d = np.minimum(enter_left[geo.aisle] + geo.from_left, enter_right[geo.aisle] + geo.from_right)
+        d = np.minimum(
+            enter_left[geo.aisle] + geo.from_left, enter_right[geo.aisle] + geo.from_right
+        )
         for nid, cost in self.ahead.items():
             d[geo.index[nid]] = cost
         return d
@@ -158,7 +189,10 @@ def _expand_chain(lot: Lot, chain: object) -> list[str]:
     pieces: list[list[str]] = []
     while chain is not None:
         kind, payload, parent = chain  # type: ignore[misc]
-        pieces.append(payload)
+        if kind == "aisle":
+            pieces.append(_aisle_span(lot, *payload))
+        else:
+            pieces.append(list(payload))
         chain = parent
     walk: list[str] = []
     for piece in reversed(pieces):
@@ -214,7 +248,7 @@ def _start(geo: AisleGeometry, prev: str | None, here: str, base: float):
 
 def _reach_fast(geo, prev, here, blocked, base) -> Reach:
     """Search over (node, previous node) states, flagging walks that re-enter an aisle."""
-    lot, costs = geo.lot, geo.costs
+
     ahead, seeds = _start(geo, prev, here, base)
     entry: dict[tuple[int, str], tuple[float, object]] = {}
     invalid: set[tuple[int, str]] = set()  # entries whose cheapest walk re-enters an aisle
@@ -222,21 +256,18 @@ def _reach_fast(geo, prev, here, blocked, base) -> Reach:
     heap: list = []
     counter = 0
     for cost, cur, p, chain, used in seeds:
-        heap.append((cost, counter, cur, p, chain, used, True))
+        heapq.heappush(heap, (cost, counter, cur, p, chain, used, True))
         counter += 1
     while heap:
         cost, _, cur, p, chain, used, valid = heapq.heappop(heap)
         if best.get((cur, p), INF) <= cost:
             continue
         best[(cur, p)] = cost
-        node = lot.nodes[cur]
-        for nxt in lot.next_nodes(p, cur):
-            nnode = lot.nodes[nxt]
-            if nnode.kind == "spot":
-                row = nnode.row
+        for move in geo.moves(cur, p):
+            if move[0] == "aisle":
+                _, row, side, exit_node, last, through = move
                 if row in blocked:
                     continue
-                side = "L" if node.col == 1 else "R"
                 ok = valid and row not in used
                 if cost < entry.get((row, side), (INF, None))[0]:
                     entry[(row, side)] = (cost, chain)
@@ -244,14 +275,15 @@ def _reach_fast(geo, prev, here, blocked, base) -> Reach:
                         invalid.discard((row, side))
                     else:
                         invalid.add((row, side))
-                span = _aisle_span(lot, row, side)
-                exit_cost = cost + geo.through[(row, side)]
-                heap.append(
-                    (exit_cost, counter, span[-1], span[-2], ("aisle", span, chain), used | {row}, ok)
+                link = ("aisle", (row, side), chain)
+                heapq.heappush(
+                    heap, (cost + through, counter, exit_node, last, link, used | {row}, ok)
                 )
             else:
-                move = ("move", [cur, nxt], chain)
-                heap.append((cost + costs.edge[(cur, nxt)], counter, nxt, cur, move, used, valid))
+                _, nxt, step = move
+                heapq.heappush(
+                    heap, (cost + step, counter, nxt, cur, ("move", (cur, nxt), chain), used, valid)
+                )
             counter += 1
     result = Reach(geo, (here, prev), base, entry, ahead)
     result.invalid = invalid
@@ -260,14 +292,14 @@ def _reach_fast(geo, prev, here, blocked, base) -> Reach:
 
 def _reach_tracking_aisles(geo, prev, here, blocked, base) -> Reach:
     """Exact search with the used aisles in the state (exponential in the worst case)."""
-    lot, costs = geo.lot, geo.costs
+
     ahead, seeds = _start(geo, prev, here, base)
     entry: dict[tuple[int, str], tuple[float, object]] = {}
     best: dict[tuple, float] = {}
     heap: list = []
     counter = 0
     for cost, cur, p, chain, used in seeds:
-        heap.append((cost, counter, cur, p, chain, used))
+        heapq.heappush(heap, (cost, counter, cur, p, chain, used))
         counter += 1
     while heap:
         cost, _, cur, p, chain, used = heapq.heappop(heap)
@@ -275,30 +307,19 @@ def _reach_tracking_aisles(geo, prev, here, blocked, base) -> Reach:
         if best.get(key, INF) <= cost:
             continue
         best[key] = cost
-        node = lot.nodes[cur]
-        for nxt in lot.next_nodes(p, cur):
-            nnode = lot.nodes[nxt]
-            if nnode.kind == "spot":
-                row = nnode.row
+        for move in geo.moves(cur, p):
+            if move[0] == "aisle":
+                _, row, side, exit_node, last, through = move
                 if row in blocked or row in used:
                     continue
-                side = "L" if node.col == 1 else "R"
                 if cost < entry.get((row, side), (INF, None))[0]:
                     entry[(row, side)] = (cost, chain)
-                span = _aisle_span(lot, row, side)
-                heap.append(
-                    (
-                        cost + geo.through[(row, side)],
-                        counter,
-                        span[-1],
-                        span[-2],
-                        ("aisle", span, chain),
-                        used | {row},
-                    )
-                )
+                link = ("aisle", (row, side), chain)
+                heapq.heappush(heap, (cost + through, counter, exit_node, last, link, used | {row}))
             else:
-                heap.append(
-                    (cost + costs.edge[(cur, nxt)], counter, nxt, cur, ("move", [cur, nxt], chain), used)
+                _, nxt, step = move
+                heapq.heappush(
+                    heap, (cost + step, counter, nxt, cur, ("move", (cur, nxt), chain), used)
                 )
             counter += 1
     return Reach(geo, (here, prev), base, entry, ahead, exact_fallback=True)

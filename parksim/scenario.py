@@ -42,75 +42,134 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "description": Key("str", "", "Free text."),
     },
     "layout": {
-        "rows": Key("int", None, "Number of aisles R (the paper's horizontal lanes).", minimum=1,
-                    required=True),
-        "columns": Key("int", None, "Nodes per aisle C: two connector columns plus C-2 spot"
-                       " columns.", minimum=3, required=True),
+        "rows": Key(
+            "int",
+            None,
+            "Number of aisles R (the paper's horizontal lanes).",
+            minimum=1,
+            required=True,
+        ),
+        "columns": Key(
+            "int",
+            None,
+            "Nodes per aisle C: two connector columns plus C-2 spot columns.",
+            minimum=3,
+            required=True,
+        ),
         "row_gap": Key("float", 1.0, "Distance between aisles (m or unit).", minimum=0),
-        "col_gap": Key("float", 1.0, "Distance between nodes along an aisle (m or unit).",
-                       minimum=0),
-        "entrance": Key("str", "bottom-right", "Corner of the lot where the entrance is.",
-                        choices=CORNERS),
+        "col_gap": Key(
+            "float", 1.0, "Distance between nodes along an aisle (m or unit).", minimum=0
+        ),
+        "entrance": Key(
+            "str", "bottom-right", "Corner of the lot where the entrance is.", choices=CORNERS
+        ),
         "door": Key("point", "r1c1", "The front door: a node id, or [x, y]."),
-        "spots_per_node": Key("int", 2, "Spots at each spot node (one per side).", minimum=0,
-                              maximum=2),
-        "sides": Key("table", {}, "Per node or row ('r2c3' or 'r1'): the spot sides it has,"
-                     " 'ud', 'u' (towards row 1), 'd' or ''."),
+        "spots_per_node": Key(
+            "int", 2, "Spots at each spot node (one per side).", minimum=0, maximum=2
+        ),
+        "sides": Key(
+            "table",
+            {},
+            "Per node or row ('r2c3' or 'r1'): the spot sides it has,"
+            " 'ud', 'u' (towards row 1), 'd' or ''.",
+        ),
         "points": Key("table", {}, "Named points of interest, name = [x, y] (for costs.target)."),
     },
     "costs": {
         "edge_cost": Key("str", "unit", "Running cost of an edge.", choices=tuple(RUNNING_TERMS)),
-        "terminal": Key("str", "distance", "Terminal cost of a spot's node.",
-                        choices=tuple(TERMINAL_TERMS)),
+        "terminal": Key(
+            "str", "distance", "Terminal cost of a spot's node.", choices=tuple(TERMINAL_TERMS)
+        ),
         "target": Key("str", "door", "What the terminal cost measures to: 'door' or a point."),
         "w_running": Key("float", 1.0, "Weight w_r of the running cost.", minimum=0),
         "w_terminal": Key("float", 10.0, "Weight w_t of the terminal cost.", minimum=0),
     },
     "occupancy": {
-        "mode": Key("str", "random", "'fixed' (the spots listed in free) or 'random'.",
-                    choices=("fixed", "random")),
-        "free": Key("list[str]", [], "fixed: free spots, as spot ids ('r2c3u') or node ids"
-                    " (one free spot there; list a node twice for two)."),
+        "mode": Key(
+            "str",
+            "random",
+            "'fixed' (the spots listed in free) or 'random'.",
+            choices=("fixed", "random"),
+        ),
+        "free": Key(
+            "list[str]",
+            [],
+            "fixed: free spots, as spot ids ('r2c3u') or node ids"
+            " (one free spot there; list a node twice for two).",
+        ),
         "free_count": Key("int", None, "random: number of free spots.", minimum=0),
-        "free_fraction": Key("float", None, "random: fraction of spots free.", minimum=0,
-                             maximum=1),
+        "free_fraction": Key(
+            "float", None, "random: fraction of spots free.", minimum=0, maximum=1
+        ),
     },
     "planner": {
-        "strategy": Key("str", "guarded", "Default strategy.", choices=STRATEGIES + ("sumo-reroute",)),
+        "strategy": Key(
+            "str", "guarded", "Default strategy.", choices=STRATEGIES + ("sumo-reroute",)
+        ),
         "solver": Key("str", "exact", "Game solver.", choices=SOLVERS),
         "sample_actions": Key("int", 1000, "sampled: cap on |A_v|.", minimum=1),
         "sample_arrangements": Key("int", 1000, "sampled: cap on |A_p|.", minimum=1),
-        "secure_max_actions": Key("int", 5040, "exact secure lists A_v up to this size, else"
-                                  " samples it (decision marked approximate).", minimum=1),
-        "enumerate_max_arrangements": Key("int", 2_000_000, "enumerate: refuse larger A_p.",
-                                          minimum=1),
+        "secure_max_actions": Key(
+            "int",
+            5040,
+            "exact secure lists A_v up to this size, else"
+            " samples it (decision marked approximate).",
+            minimum=1,
+        ),
+        "enumerate_max_arrangements": Key(
+            "int", 2_000_000, "enumerate: refuse larger A_p.", minimum=1
+        ),
     },
     "episode": {
-        "max_cycles": Key("int", 5000, "Decision cycles before an episode ends as timeout.",
-                          minimum=1),
-        "patience_s": Key("float", 120.0, "How long the ego waits (at the gate or after a lap)"
-                          " for a spot before it gives up (no_spot).", minimum=0),
-        "speed_mps": Key("float", 4.0, "Ego speed in the lot (graph backend's clock; SUMO's"
-                         " max speed).", minimum=0),
+        "max_cycles": Key(
+            "int", 5000, "Decision cycles before an episode ends as timeout.", minimum=1
+        ),
+        "patience_s": Key(
+            "float",
+            120.0,
+            "How long the ego waits (at the gate or after a lap)"
+            " for a spot before it gives up (no_spot).",
+            minimum=0,
+        ),
+        "speed_mps": Key(
+            "float",
+            4.0,
+            "Ego speed in the lot (graph backend's clock; SUMO's max speed).",
+            minimum=0,
+        ),
     },
     "traffic": {
-        "arrivals_per_hour": Key("float", 0.0, "SUMO: Poisson rate of background arrivals.",
-                                 minimum=0),
-        "stay_mean_s": Key("float", 900.0, "SUMO: mean parking time of background cars.",
-                           minimum=0),
-        "stay_distribution": Key("str", "exponential", "SUMO: parking-time distribution.",
-                                 choices=("exponential", "lognormal", "fixed")),
+        "arrivals_per_hour": Key(
+            "float", 0.0, "SUMO: Poisson rate of background arrivals.", minimum=0
+        ),
+        "stay_mean_s": Key(
+            "float", 900.0, "SUMO: mean parking time of background cars.", minimum=0
+        ),
+        "stay_distribution": Key(
+            "str",
+            "exponential",
+            "SUMO: parking-time distribution.",
+            choices=("exponential", "lognormal", "fixed"),
+        ),
         "stay_sigma": Key("float", 0.5, "SUMO: sigma of the lognormal parking time.", minimum=0),
-        "spot_choice": Key("str", "uniform", "SUMO: how a background car picks a free spot.",
-                           choices=("uniform", "door")),
-        "door_scale_m": Key("float", 30.0, "SUMO: 'door' choice weight exp(-distance/scale).",
-                            minimum=0),
+        "spot_choice": Key(
+            "str",
+            "uniform",
+            "SUMO: how a background car picks a free spot.",
+            choices=("uniform", "door"),
+        ),
+        "door_scale_m": Key(
+            "float", 30.0, "SUMO: 'door' choice weight exp(-distance/scale).", minimum=0
+        ),
         "warmup_s": Key("float", 60.0, "SUMO: simulated time before the ego enters.", minimum=0),
         "step_length": Key("float", 0.5, "SUMO: simulation step (s).", minimum=0),
     },
     "sweep": {
-        "strategies": Key("list[str]", ["guarded", "secure", "prudent", "meek", "oracle"],
-                          "Strategies compared (same occupancy per seed)."),
+        "strategies": Key(
+            "list[str]",
+            ["guarded", "secure", "prudent", "meek", "oracle"],
+            "Strategies compared (same occupancy per seed).",
+        ),
         "seeds": Key("str", "0..49", "Seeds: 'A..B' (inclusive) or a count 'N' (0..N-1)."),
         "occupancy": Key("list[float]", [0.8], "Occupied fractions to sweep (random occupancy)."),
         "backend": Key("str", "graph", "graph or sumo.", choices=("graph", "sumo")),
@@ -252,8 +311,10 @@ def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
             raise fail(f"one of {', '.join(spec.choices)}")
         return value
     if kind == "list[str]":
-        if isinstance(value, str) or not isinstance(value, list) or not all(
-            isinstance(v, str) for v in value
+        if (
+            isinstance(value, str)
+            or not isinstance(value, list)
+            or not all(isinstance(v, str) for v in value)
         ):
             raise fail("a list of strings")
         return tuple(value)
@@ -324,7 +385,9 @@ def _layout(source: str, raw: dict[str, Any]) -> Layout:
             )
     for what in ("row_gap", "col_gap"):
         if raw[what] <= 0:
-            raise ScenarioError(f"{source}: layout.{what}: expected a number > 0, got {raw[what]!r}")
+            raise ScenarioError(
+                f"{source}: layout.{what}: expected a number > 0, got {raw[what]!r}"
+            )
     sides = {}
     for key, value in raw["sides"].items():
         if isinstance(value, bool) or not isinstance(value, (str, int)):
@@ -371,9 +434,7 @@ def _occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
         if spec.free:
             raise ScenarioError(f"{source}: occupancy.free: only for mode = 'fixed'")
         if spec.free_count is not None and spec.free_fraction is not None:
-            raise ScenarioError(
-                f"{source}: occupancy: give free_count or free_fraction, not both"
-            )
+            raise ScenarioError(f"{source}: occupancy: give free_count or free_fraction, not both")
         if spec.free_count is not None and spec.free_count > lot.n_spots:
             raise ScenarioError(
                 f"{source}: occupancy.free_count: expected at most {lot.n_spots} (the lot's"
@@ -384,7 +445,9 @@ def _occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
     return spec
 
 
-def resolve_free_spots(lot: Lot, free: tuple[str, ...], source: str = "<occupancy>") -> frozenset[str]:
+def resolve_free_spots(
+    lot: Lot, free: tuple[str, ...], source: str = "<occupancy>"
+) -> frozenset[str]:
     """Spot ids of a fixed occupancy; a node id names its next spot not yet listed."""
     spots = {s.id for s in lot.spots}
     chosen: list[str] = []
@@ -437,7 +500,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
             )
     for occ in sweep_raw["occupancy"]:
         if not 0 <= occ <= 1:
-            raise ScenarioError(f"{source}: sweep.occupancy: expected fractions in [0, 1], got {occ}")
+            raise ScenarioError(
+                f"{source}: sweep.occupancy: expected fractions in [0, 1], got {occ}"
+            )
     try:
         parse_seeds(sweep_raw["seeds"])
     except ValueError as err:

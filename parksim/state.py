@@ -7,15 +7,24 @@ import time
 from collections.abc import Mapping
 from typing import Any
 
-
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE, Lot
 from parksim.occupancy import PLANNER_STREAM, stream
 from parksim.planners import SOLVERS, STRATEGIES, make_planner
 from parksim.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
 
-STATE_KEYS = {"scenario", "layout", "costs", "planner", "strategy", "solver", "path", "seen",
-              "counter", "seed"}
+STATE_KEYS = {
+    "scenario",
+    "layout",
+    "costs",
+    "planner",
+    "strategy",
+    "solver",
+    "path",
+    "seen",
+    "counter",
+    "seed",
+}
 
 
 class StateError(ValueError):
@@ -56,8 +65,14 @@ def knowledge_from_state(lot: Lot, state: Mapping[str, Any], source: str = "<sta
         raise _fail(source, "seen", f"expected a table of node id -> free spots, got {seen!r}")
     for nid, free in seen.items():
         if nid not in path:
-            raise _fail(source, "seen", f"{nid!r} is not on the path (only driven nodes are sensed)")
-        if isinstance(free, bool) or not isinstance(free, int) or not 0 <= free <= lot.capacity(nid):
+            raise _fail(
+                source, "seen", f"{nid!r} is not on the path (only driven nodes are sensed)"
+            )
+        if (
+            isinstance(free, bool)
+            or not isinstance(free, int)
+            or not 0 <= free <= lot.capacity(nid)
+        ):
             raise _fail(
                 source, "seen", f"{nid}: expected 0..{lot.capacity(nid)} free spots, got {free!r}"
             )
@@ -75,7 +90,9 @@ def knowledge_from_state(lot: Lot, state: Mapping[str, Any], source: str = "<sta
     seen_free = knowledge.free_seen_in_lap()
     if counter < seen_free:
         raise _fail(
-            source, "counter", f"{counter} contradicts the {seen_free} free spots sensed on the path"
+            source,
+            "counter",
+            f"{counter} contradicts the {seen_free} free spots sensed on the path",
         )
     room = seen_free + sum(lot.capacity(n) for n in knowledge.unvisited_spot_nodes(lot))
     if counter > room:
@@ -113,15 +130,23 @@ def decide_from_json(text: str, source: str = "<state>") -> dict:
         raise StateError(f"{source}: expected a JSON object, got {type(state).__name__}")
     unknown = sorted(set(state) - STATE_KEYS)
     if unknown:
-        raise StateError(f"{source}: unknown key {unknown[0]} (known: {', '.join(sorted(STATE_KEYS))})")
+        raise StateError(
+            f"{source}: unknown key {unknown[0]} (known: {', '.join(sorted(STATE_KEYS))})"
+        )
     scenario = _scenario(state, source)
     strategy = state.get("strategy", scenario.strategy)
     if strategy == "oracle" or strategy not in STRATEGIES:
         choices = ", ".join(s for s in STRATEGIES if s != "oracle")
-        raise _fail(source, "strategy", f"unknown or unusable strategy {strategy!r}; choose one of {choices}")
+        raise _fail(
+            source,
+            "strategy",
+            f"unknown or unusable strategy {strategy!r}; choose one of {choices}",
+        )
     solver = state.get("solver", scenario.planner.solver)
     if solver not in SOLVERS:
-        raise _fail(source, "solver", f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
+        raise _fail(
+            source, "solver", f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}"
+        )
     seed = state.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise _fail(source, "seed", f"expected a whole number >= 0, got {seed!r}")

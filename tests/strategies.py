@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from hypothesis import assume
 from hypothesis import strategies as st
 
 from parksim.costs import CostModel, CostSettings, build_costs
@@ -34,8 +35,11 @@ def lots(draw, max_rows: int = 4, max_columns: int = 8) -> tuple[Lot, CostModel]
     columns = draw(st.integers(3, max_columns))
     spot_nodes = [f"r{r}c{c}" for r in range(1, rows + 1) for c in range(2, columns)]
     sides = draw(
-        st.dictionaries(st.sampled_from(spot_nodes), st.sampled_from(["u", "d", "", "ud"]),
-                        max_size=len(spot_nodes))
+        st.dictionaries(
+            st.sampled_from(spot_nodes),
+            st.sampled_from(["u", "d", "", "ud"]),
+            max_size=len(spot_nodes),
+        )
     )
     layout = Layout(
         rows=rows,
@@ -58,13 +62,15 @@ def lots(draw, max_rows: int = 4, max_columns: int = 8) -> tuple[Lot, CostModel]
 
 
 @st.composite
-def lot_states(draw, max_rows: int = 4, max_columns: int = 8, max_free: int | None = None,
-               min_free: int = 0) -> LotState:
+def lot_states(
+    draw, max_rows: int = 4, max_columns: int = 8, max_free: int | None = None, min_free: int = 0
+) -> LotState:
     """A state reached by legal driving (random completable moves) on a random lot."""
     lot, costs = draw(lots(max_rows, max_columns))
     spot_ids = [s.id for s in lot.spots]
     high = len(spot_ids) if max_free is None else min(max_free, len(spot_ids))
-    count = draw(st.integers(min(min_free, high), high))
+    assume(high >= min_free)
+    count = draw(st.integers(min_free, high))
     free = frozenset(draw(st.permutations(spot_ids))[:count]) if spot_ids else frozenset()
     spot_node = {s.id: s.node for s in lot.spots}
     free_at: dict[str, int] = {}
@@ -85,11 +91,20 @@ def scenario_of(state: LotState) -> Scenario:
     lot = state.lot
     lay = lot.layout
     data = {
-        "layout": {"rows": lay.rows, "columns": lay.columns, "row_gap": lay.row_gap,
-                   "col_gap": lay.col_gap, "entrance": lay.entrance, "door": list(lot.door),
-                   "sides": dict(lay.sides)},
-        "costs": {"edge_cost": state.costs.settings.edge_cost,
-                  "w_running": state.costs.w_running, "w_terminal": state.costs.w_terminal},
+        "layout": {
+            "rows": lay.rows,
+            "columns": lay.columns,
+            "row_gap": lay.row_gap,
+            "col_gap": lay.col_gap,
+            "entrance": lay.entrance,
+            "door": list(lot.door),
+            "sides": dict(lay.sides),
+        },
+        "costs": {
+            "edge_cost": state.costs.settings.edge_cost,
+            "w_running": state.costs.w_running,
+            "w_terminal": state.costs.w_terminal,
+        },
         "occupancy": {"mode": "fixed", "free": sorted(state.free_spots)},
     }
     return parse_scenario(data, "<generated>")

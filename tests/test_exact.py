@@ -34,7 +34,8 @@ def _compare(state) -> None:
     rng = np.random.default_rng(0)
     exact = PlanContext(state.lot, state.costs, PlannerSettings(solver="exact"))
     brute = PlanContext(
-        state.lot, state.costs,
+        state.lot,
+        state.costs,
         PlannerSettings(solver="enumerate", enumerate_max_arrangements=LIMIT),
     )
     for strategy in ("guarded", "secure"):
@@ -55,8 +56,11 @@ def test_exact_equals_enumeration_on_small_lots(state):
     _compare(state)
 
 
-@settings(max_examples=600, deadline=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@settings(
+    max_examples=600,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
 @given(lot_states(max_rows=4, max_columns=8, max_free=4))
 def test_exact_equals_enumeration_on_four_aisle_lots(state):
     _compare(state)

@@ -139,9 +139,11 @@ def test_planner_settings_reach_the_planners():
     ctx_settings = PlannerSettings(solver="sampled", sample_actions=3, sample_arrangements=5)
     assert ctx_settings.sample_actions == 3
     with pytest.raises(ValueError, match="unknown solver"):
-        from parksim.lot import Layout, build_lot
         from parksim.costs import CostSettings, build_costs
+        from parksim.lot import Layout, build_lot
 
         lot = build_lot(Layout(rows=2, columns=4))
-        make_planner("guarded", PlanContext(lot, build_costs(lot, CostSettings()),
-                                            PlannerSettings(solver="magic")))
+        make_planner(
+            "guarded",
+            PlanContext(lot, build_costs(lot, CostSettings()), PlannerSettings(solver="magic")),
+        )

@@ -11,20 +11,18 @@ from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE, Layout, LayoutError, build_lot
 from parksim.planners import actions as act
 from parksim.planners.base import directions
-
 from tests.strategies import lot_states
 
 
-@pytest.mark.parametrize(
-    ("rows", "columns", "spots"), [(3, 8, 36), (3, 7, 30), (5, 20, 180)]
-)
+@pytest.mark.parametrize(("rows", "columns", "spots"), [(3, 8, 36), (3, 7, 30), (5, 20, 180)])
 def test_paper_lots_have_the_papers_node_and_spot_counts(rows, columns, spots):
     lot = build_lot(Layout(rows=rows, columns=columns))
     assert len(lot.nodes) == rows * columns + 1
     assert lot.n_spots == spots
     assert len(lot.spot_nodes) == rows * (columns - 2)
-    assert all(lot.nodes[f"r{r}c{c}"].kind == "connector" for r in range(1, rows + 1)
-               for c in (1, columns))
+    assert all(
+        lot.nodes[f"r{r}c{c}"].kind == "connector" for r in range(1, rows + 1) for c in (1, columns)
+    )
 
 
 def test_coordinates_and_edge_lengths_follow_the_layout_convention(paper_ivb):

@@ -47,9 +47,7 @@ def check_solver(name: str) -> None:
         raise UnknownStrategy(f"unknown solver {name!r}; choose one of {', '.join(SOLVERS)}")
 
 
-def make_planner(
-    name: str, ctx: PlanContext, free_nodes: Collection[str] | None = None
-) -> Planner:
+def make_planner(name: str, ctx: PlanContext, free_nodes: Collection[str] | None = None) -> Planner:
     check_strategy(name)
     check_solver(ctx.settings.solver)
     if name == "oracle":

@@ -156,7 +156,9 @@ def traversal_of_order(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> 
     return tuple(walk)
 
 
-def order_costs(geo: AisleGeometry, knowledge: Knowledge, orders: Sequence[Sequence[int]]) -> np.ndarray:
+def order_costs(
+    geo: AisleGeometry, knowledge: Knowledge, orders: Sequence[Sequence[int]]
+) -> np.ndarray:
     """Running cost along each order to every spot node (``len(orders)`` x ``geo.n``), at once.
 
     Nodes the order does not reach (behind the car, in aisles already driven) cost ``inf``.
@@ -280,8 +282,11 @@ def sample_lot_actions(
             if m - j <= len(ones_idx) and 2 * j + (m - j) >= n_available:
                 classes.append((j, m - j))
                 logw.append(
-                    math.lgamma(len(twos_idx) + 1) - math.lgamma(j + 1) - math.lgamma(len(twos_idx) - j + 1)
-                    + math.lgamma(len(ones_idx) + 1) - math.lgamma(m - j + 1)
+                    math.lgamma(len(twos_idx) + 1)
+                    - math.lgamma(j + 1)
+                    - math.lgamma(len(twos_idx) - j + 1)
+                    + math.lgamma(len(ones_idx) + 1)
+                    - math.lgamma(m - j + 1)
                     - math.lgamma(len(ones_idx) - (m - j) + 1)
                 )
     weights = np.exp(np.array(logw) - max(logw))

@@ -100,7 +100,7 @@ def aisles_by_door(lot: Lot) -> list[int]:
 
 
 def next_aisle(lot: Lot, knowledge: Knowledge, move: str) -> int | None:
-    """The aisle a move leads into next: its own, or the first unvisited one ahead on a connector."""
+    """The aisle a move leads into: its own, or the first unvisited one ahead on a connector."""
     node = lot.nodes[move]
     if node.kind == "spot":
         return node.row
@@ -108,7 +108,9 @@ def next_aisle(lot: Lot, knowledge: Knowledge, move: str) -> int | None:
     unvisited = knowledge.unvisited_aisles(lot)
     if here.kind == "connector" and here.col == node.col and here.row != node.row:
         step = node.row - here.row
-        ahead = sorted((a for a in unvisited if (a - node.row) * step >= 0), key=lambda a: abs(a - node.row))
+        ahead = sorted(
+            (a for a in unvisited if (a - node.row) * step >= 0), key=lambda a: abs(a - node.row)
+        )
         return ahead[0] if ahead else None
     return node.row if node.row in unvisited else None
 

@@ -67,7 +67,11 @@ def _enumerated_values(
         orders = act.sample_aisle_orders(lot, knowledge, settings.sample_actions, rng)
         traversals = [act.traversal_of_order(lot, knowledge, o) for o in orders]
         arrangements = act.sample_lot_actions(
-            capacity, n_available, settings.sample_arrangements, rng, settings.enumerate_max_arrangements
+            capacity,
+            n_available,
+            settings.sample_arrangements,
+            rng,
+            settings.enumerate_max_arrangements,
         )
     traversals = [t for t in traversals if len(t) > 1]
     run = np.array([act.traversal_running_costs(lot, costs.edge, t, nodes) for t in traversals])

@@ -70,7 +70,9 @@ class MeekPlanner:
         run = routes.costs()
         unvisited = knowledge.unvisited_aisles(lot)
         entry = {
-            a: min(run[self.ctx.geo.index[n]] for n in lot.aisle_nodes(a) if n in self.ctx.geo.index)
+            a: min(
+                run[self.ctx.geo.index[n]] for n in lot.aisle_nodes(a) if n in self.ctx.geo.index
+            )
             for a in unvisited
             if any(n in self.ctx.geo.index for n in lot.aisle_nodes(a))
         }

@@ -97,7 +97,7 @@ def payoffs(action_costs: np.ndarray, arrangements: np.ndarray, chunk: int = 1 <
 def enumerated(
     action_costs: np.ndarray, arrangements: np.ndarray, groups: Sequence[str]
 ) -> tuple[np.ndarray, dict[str, float]]:
-    """By definition: per-action ``max_p J~`` (secure) and per-group ``max_p min_a J~`` (guarded)."""
+    """By definition: per action ``max_p J~`` (secure), per group ``max_p min_a J~`` (guarded)."""
     table = payoffs(action_costs, arrangements)
     secure = table.max(axis=1)
     guarded: dict[str, float] = {}
