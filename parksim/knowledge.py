@@ -96,12 +96,14 @@ class Knowledge:
     def free_seen_in_lap(self) -> int:
         return sum(int(self.seen.get(n, 0)) for n in self.visited_nodes)
 
+    def unvisited_capacity(self, lot: Lot) -> int:
+        return lot.n_spots - sum(lot.capacity(n) for n in self.visited_nodes)
+
     def n_available(self, lot: Lot) -> int:
         """``n_a(k)``: free spots the counter leaves for the unvisited nodes, clipped (SPEC 2)."""
-        capacity = sum(lot.capacity(n) for n in self.unvisited_spot_nodes(lot))
+        capacity = self.unvisited_capacity(lot)
         return max(0, min(capacity, self.counter - self.free_seen_in_lap()))
 
     def n_unavailable(self, lot: Lot) -> int:
         """``n_u(k)``: the rest of the unvisited capacity."""
-        capacity = sum(lot.capacity(n) for n in self.unvisited_spot_nodes(lot))
-        return capacity - self.n_available(lot)
+        return self.unvisited_capacity(lot) - self.n_available(lot)

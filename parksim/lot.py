@@ -187,8 +187,20 @@ class Lot:
     def n_spots(self) -> int:
         return len(self.spots)
 
+    @cached_property
+    def _capacity(self) -> dict[str, int]:
+        return {nid: node.capacity for nid, node in self.nodes.items()}
+
     def capacity(self, nid: str) -> int:
-        return self.nodes[nid].capacity
+        return self._capacity[nid]
+
+    @cached_property
+    def _next(self) -> dict[tuple[str | None, str], tuple[str, ...]]:
+        table = {}
+        for cur, nbrs in self.neighbors.items():
+            for prev in (None, *nbrs):
+                table[(prev, cur)] = tuple(n for n in nbrs if n != prev and n != ENTRANCE)
+        return table
 
     def aisle_of(self, nid: str) -> int | None:
         """The aisle (row) whose interior holds ``nid``; None for connectors and the entrance."""
@@ -219,7 +231,7 @@ class Lot:
         In an aisle this leaves only the node ahead; at a connector node reached from an aisle
         it leaves up and down; reached along the connector, straight on or into the aisle.
         """
-        return tuple(n for n in self.neighbors[cur] if n != prev and n != ENTRANCE)
+        return self._next[(prev, cur)]
 
     def heading_is_vertical(self, prev: str | None, cur: str) -> bool:
         if prev is None or prev == ENTRANCE:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Protocol
 
 import numpy as np
@@ -90,6 +91,7 @@ class Planner(Protocol):
 
 
 # --- shared helpers ---------------------------------------------------------------------
+@lru_cache(maxsize=4096)
 def aisle_door_distance(lot: Lot, row: int) -> float:
     """How near an aisle is to the door: its nearest spot-side node's distance."""
     return min(lot.distance_to(n, lot.door) for n in lot.aisle_nodes(row))
