@@ -42,7 +42,7 @@ class PlannerSettings:
     solver: str = "exact"  # exact | enumerate | sampled
     sample_actions: int = 1000
     sample_arrangements: int = 1000
-    secure_max_actions: int = 5040  # beyond this the secure strategy samples A_v (and says so)
+    secure_max_actions: int = 720  # beyond this the secure strategy samples A_v (and says so)
     enumerate_max_arrangements: int = 2_000_000
 
 

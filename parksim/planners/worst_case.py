@@ -34,6 +34,9 @@ def fill_values(costs: np.ndarray, capacity: np.ndarray, n_available: int) -> np
     costs = np.atleast_2d(costs)
     if n_available <= 0 or costs.shape[1] == 0:
         return np.full(costs.shape[0], INF)
+    if capacity.size and np.all(capacity == capacity[0]):  # one capacity: the k-th largest
+        k = min(costs.shape[1], -(-n_available // int(capacity[0])))
+        return -np.partition(-costs, k - 1, axis=1)[:, k - 1]
     order = np.argsort(-costs, axis=1, kind="stable")
     held = np.cumsum(capacity[order], axis=1)
     last = np.argmax(held >= n_available, axis=1)
