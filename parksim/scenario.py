@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import math
 import re
@@ -16,9 +17,14 @@ from pathlib import Path
 from typing import Any
 
 from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostSettings, build_costs
-from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot
+from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, node_id
 from parksim.planners import SOLVERS, STRATEGIES, PlannerSettings
 from parksim.planners.base import PlanContext
+
+
+# Bounds that keep a lot buildable in well under a second (100 x 1000 nodes takes about 0.6 s).
+MAX_ROWS = 100
+MAX_COLUMNS = 1000
 
 
 class ScenarioError(ValueError):
@@ -34,6 +40,24 @@ class Key:
     minimum: float | None = None
     maximum: float | None = None
     required: bool = False
+    positive: bool = False  # the number must be > 0 (not only >= minimum)
+
+    def expected(self) -> str:
+        """What a value of this key must be, in words (for error messages)."""
+        noun = {"int": "an integer", "float": "a number", "str": "a string",
+                "bool": "true or false", "list[str]": "a list of strings",
+                "list[float]": "a non-empty list of numbers", "point": "a node id, a corner or"
+                " [x, y]", "table": "a table"}[self.kind]
+        bounds = []
+        if self.positive:
+            bounds.append("> 0")
+        elif self.minimum is not None:
+            bounds.append(f">= {self.minimum:g}")
+        if self.maximum is not None:
+            bounds.append(f"<= {self.maximum:g}")
+        if self.choices:
+            return f"one of {', '.join(self.choices)}"
+        return f"{noun} {' and '.join(bounds)}".strip()
 
 
 SCHEMA: dict[str, dict[str, Key]] = {
@@ -43,15 +67,17 @@ SCHEMA: dict[str, dict[str, Key]] = {
     },
     "layout": {
         "rows": Key("int", None, "Number of aisles R (the paper's horizontal lanes).", minimum=1,
-                    required=True),
+                    maximum=MAX_ROWS, required=True),
         "columns": Key("int", None, "Nodes per aisle C: two connector columns plus C-2 spot"
-                       " columns.", minimum=3, required=True),
-        "row_gap": Key("float", 1.0, "Distance between aisles (m or unit).", minimum=0),
+                       " columns.", minimum=3, maximum=MAX_COLUMNS, required=True),
+        "row_gap": Key("float", 1.0, "Distance between aisles (m or unit).", minimum=0,
+                       positive=True),
         "col_gap": Key("float", 1.0, "Distance between nodes along an aisle (m or unit).",
-                       minimum=0),
+                       minimum=0, positive=True),
         "entrance": Key("str", "bottom-right", "Corner of the lot where the entrance is.",
                         choices=CORNERS),
-        "door": Key("point", "r1c1", "The front door: a node id, or [x, y]."),
+        "door": Key("point", "r1c1", "The front door: a node id ('r1c1'), a corner of the lot"
+                    " ('top-left', ...), or [x, y]."),
         "spots_per_node": Key("int", 2, "Spots at each spot node (one per side).", minimum=0,
                               maximum=2),
         "sides": Key("table", {}, "Per node or row ('r2c3' or 'r1'): the spot sides it has,"
@@ -91,7 +117,7 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "patience_s": Key("float", 120.0, "How long the ego waits (at the gate or after a lap)"
                           " for a spot before it gives up (no_spot).", minimum=0),
         "speed_mps": Key("float", 4.0, "Ego speed in the lot (graph backend's clock; SUMO's"
-                         " max speed).", minimum=0),
+                         " max speed).", minimum=0, positive=True),
     },
     "traffic": {
         "arrivals_per_hour": Key("float", 0.0, "SUMO: Poisson rate of background arrivals.",
@@ -104,9 +130,10 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "spot_choice": Key("str", "uniform", "SUMO: how a background car picks a free spot.",
                            choices=("uniform", "door")),
         "door_scale_m": Key("float", 30.0, "SUMO: 'door' choice weight exp(-distance/scale).",
-                            minimum=0),
+                            minimum=0, positive=True),
         "warmup_s": Key("float", 60.0, "SUMO: simulated time before the ego enters.", minimum=0),
-        "step_length": Key("float", 0.5, "SUMO: simulation step (s).", minimum=0),
+        "step_length": Key("float", 0.5, "SUMO: simulation step (s).", minimum=0,
+                           positive=True),
     },
     "sweep": {
         "strategies": Key("list[str]", ["guarded", "secure", "prudent", "meek", "oracle"],
@@ -208,36 +235,48 @@ def _replace_solver(settings: PlannerSettings, solver: str) -> PlannerSettings:
     from dataclasses import replace
 
     if solver not in SOLVERS:
-        raise ScenarioError(f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
+        raise ScenarioError(f"solver: expected one of {', '.join(SOLVERS)}, got {solver!r}")
     return replace(settings, solver=solver)
 
 
 # --- reading and validation --------------------------------------------------------------
+# Every message has the form "FILE: section.key: expected X, got Y".
 _NODE = re.compile(r"^r(\d+)c(\d+)$")
 _SPOT = re.compile(r"^r(\d+)c(\d+)([ud])$")
+_ROW = re.compile(r"^r(\d+)$")
+SIDE_VALUES = ("ud", "du", "u", "d", "")
 
 
 def _where(source: str, section: str, key: str) -> str:
     return f"{source}: {section + '.' if section else ''}{key}"
 
 
-def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
-    where = _where(source, section, key)
+def _fail(source: str, section: str, key: str, expected: str, got: Any) -> ScenarioError:
+    shown = got if isinstance(got, _Shown) else repr(got)
+    return ScenarioError(f"{_where(source, section, key)}: expected {expected}, got {shown}")
 
-    def fail(expected: str) -> ScenarioError:
-        return ScenarioError(f"{where}: expected {expected}, got {value!r}")
+
+class _Shown(str):
+    """Text that an error message shows as it is (not repr'd)."""
+
+
+def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
+    def fail(expected: str | None = None) -> ScenarioError:
+        return _fail(source, section, key, expected or spec.expected(), value)
 
     def number(v: Any, integer: bool) -> float:
         if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise fail("an integer" if integer else "a number")
+            raise fail()
         if integer and not isinstance(v, int):
-            raise fail("an integer")
+            raise fail()
         if not math.isfinite(v):
-            raise fail("a finite number")
+            raise fail(f"a finite {spec.expected().removeprefix('a ')}")
         if spec.minimum is not None and v < spec.minimum:
-            raise fail(f"a number >= {spec.minimum:g}")
+            raise fail()
+        if spec.positive and v <= 0:
+            raise fail()
         if spec.maximum is not None and v > spec.maximum:
-            raise fail(f"a number <= {spec.maximum:g}")
+            raise fail()
         return v
 
     kind = spec.kind
@@ -247,19 +286,19 @@ def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
         return float(number(value, False))
     if kind == "str":
         if not isinstance(value, str):
-            raise fail("a string")
+            raise fail("a string" + (f" (one of {', '.join(spec.choices)})" if spec.choices else ""))
         if spec.choices and value not in spec.choices:
-            raise fail(f"one of {', '.join(spec.choices)}")
+            raise fail()
         return value
     if kind == "list[str]":
         if isinstance(value, str) or not isinstance(value, list) or not all(
             isinstance(v, str) for v in value
         ):
-            raise fail("a list of strings")
+            raise fail()
         return tuple(value)
     if kind == "list[float]":
         if not isinstance(value, list) or not value:
-            raise fail("a non-empty list of numbers")
+            raise fail()
         return tuple(float(number(v, False)) for v in value)
     if kind == "point":
         if isinstance(value, str):
@@ -271,80 +310,103 @@ def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
             and all(math.isfinite(v) for v in value)
         ):
             return (float(value[0]), float(value[1]))
-        raise fail("a node id or [x, y]")
+        raise fail()
     if kind == "table":
         if not isinstance(value, dict):
-            raise fail("a table")
+            raise fail()
         return value
     raise AssertionError(kind)
+
+
+def _unknown_key(source: str, section: str, key: str, known: set[str]) -> ScenarioError:
+    close = difflib.get_close_matches(key, sorted(known), n=1)
+    hint = f"; did you mean {close[0]}?" if close else ""
+    table = f"[{section}]" if section else "the top level"
+    return ScenarioError(
+        f"{_where(source, section, key)}: expected a key of {table} ({', '.join(sorted(known))}),"
+        f" got an unknown key{hint}"
+    )
 
 
 def _section(source: str, data: Mapping[str, Any], name: str) -> dict[str, Any]:
     schema = SCHEMA[name]
     raw = data if name == "" else data.get(name, {})
     if not isinstance(raw, dict):
-        raise ScenarioError(f"{source}: {name}: expected a table, got {raw!r}")
+        raise _fail(source, "", name, "a table", raw)
     known = set(schema) | (set(SCHEMA) - {""} if name == "" else set())
-    unknown = sorted(set(raw) - known)
+    unknown = sorted(set(raw) - known, key=str)
     if unknown:
-        where = f"{name}." if name else ""
-        raise ScenarioError(
-            f"{source}: unknown key {where}{unknown[0]} (known: {', '.join(sorted(known))})"
-        )
+        raise _unknown_key(source, name, str(unknown[0]), known)
     out = {}
     for key, spec in schema.items():
         if key in raw:
             out[key] = _check(source, name, key, spec, raw[key])
         elif spec.required:
-            raise ScenarioError(f"{_where(source, name, key)}: missing ({spec.doc})")
+            raise ScenarioError(
+                f"{_where(source, name, key)}: expected {spec.expected()} ({spec.doc.rstrip('.')}),"
+                f" got nothing (the key is missing)"
+            )
         else:
             out[key] = spec.default
     return out
+
+
+def _corner_node(corner: str, rows: int, cols: int) -> str:
+    return node_id(rows if corner.startswith("bottom") else 1, cols if corner.endswith("right") else 1)
 
 
 def _layout(source: str, raw: dict[str, Any]) -> Layout:
     rows, cols = raw["rows"], raw["columns"]
     door = raw["door"]
     if isinstance(door, str):
+        if door in CORNERS:
+            door = _corner_node(door, rows, cols)
         m = _NODE.match(door)
         if not m or not (1 <= int(m[1]) <= rows and 1 <= int(m[2]) <= cols):
-            raise ScenarioError(
-                f"{source}: layout.door: expected a node id of the {rows}x{cols} lot"
-                f" (r1c1..r{rows}c{cols}) or [x, y], got {door!r}"
+            raise _fail(
+                source, "layout", "door",
+                f"a node id of the {rows}x{cols} lot (r1c1..r{rows}c{cols}), a corner"
+                f" ({', '.join(CORNERS)}) or [x, y]",
+                raw["door"],
             )
         door = ((int(m[2]) - 1) * raw["col_gap"], (int(m[1]) - 1) * raw["row_gap"])
     else:
         width, depth = (cols - 1) * raw["col_gap"], (rows - 1) * raw["row_gap"]
         margin = max(raw["col_gap"], raw["row_gap"]) * 10
         if not (-margin <= door[0] <= width + margin and -margin <= door[1] <= depth + margin):
-            raise ScenarioError(
-                f"{source}: layout.door: expected a point near the lot (x in"
-                f" [{-margin:g}, {width + margin:g}], y in [{-margin:g}, {depth + margin:g}]),"
-                f" got {list(door)}"
+            raise _fail(
+                source, "layout", "door",
+                f"a point near the lot (x in [{-margin:g}, {width + margin:g}],"
+                f" y in [{-margin:g}, {depth + margin:g}])",
+                _Shown(list(door)),
             )
-    for what in ("row_gap", "col_gap"):
-        if raw[what] <= 0:
-            raise ScenarioError(f"{source}: layout.{what}: expected a number > 0, got {raw[what]!r}")
     sides = {}
     for key, value in raw["sides"].items():
-        if isinstance(value, bool) or not isinstance(value, (str, int)):
-            raise ScenarioError(
-                f"{source}: layout.sides.{key}: expected 'ud', 'u', 'd', '' or 0-2, got {value!r}"
+        where = f"sides.{key}"
+        m_node, m_row = _NODE.match(key), _ROW.match(key)
+        if not (
+            (m_node and 1 <= int(m_node[1]) <= rows and 2 <= int(m_node[2]) <= cols - 1)
+            or (m_row and 1 <= int(m_row[1]) <= rows)
+        ):
+            raise _fail(
+                source, "layout", where,
+                f"a spot node (r1c2..r{rows}c{cols - 1}) or a row (r1..r{rows}) of the"
+                f" {rows}x{cols} lot as the key",
+                _Shown(repr(key)),
             )
-        if isinstance(value, int):
-            if value not in (0, 1, 2):
-                raise ScenarioError(
-                    f"{source}: layout.sides.{key}: expected 0, 1 or 2 spots, got {value!r}"
-                )
+        if isinstance(value, int) and not isinstance(value, bool) and value in (0, 1, 2):
             value = {0: "", 1: "u", 2: "ud"}[value]
+        if not isinstance(value, str) or value not in SIDE_VALUES:
+            raise _fail(source, "layout", where, "'ud', 'u', 'd', '' or a count 0..2", value)
         sides[key] = value
     points = {}
     for name, value in raw["points"].items():
-        points[name] = _check(source, "layout.points", name, Key("point", None, ""), value)
-        if isinstance(points[name], str):
-            raise ScenarioError(f"{source}: layout.points.{name}: expected [x, y], got {value!r}")
+        point = _check(source, "layout.points", name, Key("point", None, ""), value)
+        if isinstance(point, str):
+            raise _fail(source, "layout.points", name, "[x, y]", value)
+        points[name] = point
     try:
-        return Layout(
+        layout = Layout(
             rows=rows,
             columns=cols,
             row_gap=raw["row_gap"],
@@ -355,29 +417,46 @@ def _layout(source: str, raw: dict[str, Any]) -> Layout:
             sides=tuple(sorted(sides.items())),
             points=tuple(sorted(points.items())),
         )
-    except LayoutError as err:
+        lot = _lot_for(layout)
+    except LayoutError as err:  # the checks above should leave nothing for these
         raise ScenarioError(f"{source}: {err}") from None
+    if lot.n_spots == 0:
+        raise ScenarioError(
+            f"{source}: layout: expected a lot with at least one spot, got none"
+            f" (spots_per_node = {raw['spots_per_node']}"
+            + (", and layout.sides adds none)" if sides else ")")
+        )
+    return layout
 
 
 def _occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
     spec = OccupancySpec(raw["mode"], raw["free"], raw["free_count"], raw["free_fraction"])
     if spec.mode == "fixed":
-        if spec.free_count is not None or spec.free_fraction is not None:
-            raise ScenarioError(
-                f"{source}: occupancy: mode 'fixed' takes 'free', not free_count/free_fraction"
-            )
+        for key in ("free_count", "free_fraction"):
+            if raw[key] is not None:
+                raise _fail(
+                    source, "occupancy", key,
+                    "no free_count or free_fraction with mode = 'fixed' (list the spots in"
+                    " occupancy.free)",
+                    raw[key],
+                )
         resolve_free_spots(lot, spec.free, source)
     else:
         if spec.free:
-            raise ScenarioError(f"{source}: occupancy.free: only for mode = 'fixed'")
+            raise _fail(
+                source, "occupancy", "free",
+                "no list with mode = 'random' (set mode = 'fixed' to list the free spots)",
+                list(spec.free),
+            )
         if spec.free_count is not None and spec.free_fraction is not None:
             raise ScenarioError(
-                f"{source}: occupancy: give free_count or free_fraction, not both"
+                f"{source}: occupancy: expected free_count or free_fraction, got both"
+                f" ({spec.free_count} and {spec.free_fraction})"
             )
         if spec.free_count is not None and spec.free_count > lot.n_spots:
-            raise ScenarioError(
-                f"{source}: occupancy.free_count: expected at most {lot.n_spots} (the lot's"
-                f" spots), got {spec.free_count}"
+            raise _fail(
+                source, "occupancy", "free_count",
+                f"at most {lot.n_spots} (the spots the lot holds)", spec.free_count,
             )
         if spec.free_count is None and spec.free_fraction is None:
             spec = OccupancySpec("random", (), None, 0.2)
@@ -388,22 +467,29 @@ def resolve_free_spots(lot: Lot, free: tuple[str, ...], source: str = "<occupanc
     """Spot ids of a fixed occupancy; a node id names its next spot not yet listed."""
     spots = {s.id for s in lot.spots}
     chosen: list[str] = []
+    listed: dict[str, int] = {}
     for item in free:
+        listed[item] = listed.get(item, 0) + 1
         if item in spots:
             if item in chosen:
-                raise ScenarioError(f"{source}: occupancy.free: spot {item} is listed twice")
+                raise _fail(source, "occupancy", "free", f"spot {item} at most once", _Shown(
+                    f"it {listed[item]} times" if listed[item] > 1 else "it again via its node"))
             chosen.append(item)
-        elif item in lot.nodes and lot.nodes[item].kind == "spot":
+        elif item in lot.nodes and lot.nodes[item].kind == "spot" and lot.capacity(item) > 0:
             left = [f"{item}{s}" for s in lot.nodes[item].sides if f"{item}{s}" not in chosen]
             if not left:
-                raise ScenarioError(
-                    f"{source}: occupancy.free: node {item} holds {lot.capacity(item)} spot(s),"
-                    f" listed more often than that"
+                raise _fail(
+                    source, "occupancy", "free",
+                    f"node {item} at most {lot.capacity(item)} time(s) (the spots it holds,"
+                    " with its spot ids listed)",
+                    _Shown(f"it {listed[item]} times"),
                 )
             chosen.append(left[0])
         else:
-            raise ScenarioError(
-                f"{source}: occupancy.free: {item!r} is not a spot or spot node of the lot"
+            first = lot.spot_nodes[0]
+            raise _fail(
+                source, "occupancy", "free",
+                f"spot ids or spot nodes of the lot (e.g. {lot.spots[0].id} or {first})", item,
             )
     return frozenset(chosen)
 
@@ -413,14 +499,25 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
     if not isinstance(data, Mapping):
         raise ScenarioError(f"{source}: expected a table of sections, got {type(data).__name__}")
     top = _section(source, data, "")
+    if "layout" not in data:
+        raise ScenarioError(
+            f"{source}: layout: expected a [layout] table (with rows and columns), got nothing"
+            " (the table is missing)"
+        )
     for name in SCHEMA:
         if name:
             _section(source, data, name)  # unknown keys and types, before anything is built
-    if "layout" not in data:
-        raise ScenarioError(f"{source}: layout: missing (the [layout] table with rows, columns)")
     layout = _layout(source, _section(source, data, "layout"))
     lot = _lot_for(layout)
     costs_raw = _section(source, data, "costs")
+    points = dict(layout.points)
+    if costs_raw["target"] != "door" and costs_raw["target"] not in points:
+        raise _fail(
+            source, "costs", "target",
+            "'door' or one of the layout's points ("
+            + (", ".join(points) if points else "none declared in [layout.points]") + ")",
+            costs_raw["target"],
+        )
     costs = CostSettings(**costs_raw)
     try:
         build_costs(lot, costs)
@@ -429,15 +526,13 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
     planner_raw = _section(source, data, "planner")
     strategy = planner_raw.pop("strategy")
     sweep_raw = _section(source, data, "sweep")
+    known_strategies = STRATEGIES + ("sumo-reroute",)
     for s in sweep_raw["strategies"]:
-        if s not in STRATEGIES + ("sumo-reroute",):
-            raise ScenarioError(
-                f"{source}: sweep.strategies: unknown strategy {s!r}; choose from"
-                f" {', '.join(STRATEGIES + ('sumo-reroute',))}"
-            )
+        if s not in known_strategies:
+            raise _fail(source, "sweep", "strategies", f"strategies from {', '.join(known_strategies)}", s)
     for occ in sweep_raw["occupancy"]:
         if not 0 <= occ <= 1:
-            raise ScenarioError(f"{source}: sweep.occupancy: expected fractions in [0, 1], got {occ}")
+            raise _fail(source, "sweep", "occupancy", "occupied fractions in [0, 1]", occ)
     try:
         parse_seeds(sweep_raw["seeds"])
     except ValueError as err:
@@ -483,7 +578,10 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: no such scenario file")
     if path.is_dir():
         raise ScenarioError(f"{path}: is a directory, expected a scenario file (.toml)")
-    content = path.read_bytes()
+    try:
+        content = path.read_bytes()
+    except OSError as err:
+        raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
     try:
         data = tomllib.loads(content.decode("utf-8"))
     except UnicodeDecodeError:
