@@ -23,10 +23,13 @@ class BadInput(ValueError):
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
     from parksim.planners import UnknownStrategy
+    from parksim.planners.actions import ActionSpaceTooLarge
     from parksim.scenario import ScenarioError
     from parksim.state import StateError
 
-    return (BadInput, ScenarioError, StateError, UnknownStrategy)
+    # ActionSpaceTooLarge: the enumerate solver refused a state too large to list (the input
+    # asks for the impossible; the message names the solvers that can answer it).
+    return (BadInput, ScenarioError, StateError, UnknownStrategy, ActionSpaceTooLarge)
 
 
 # --- run ---------------------------------------------------------------------------------
@@ -55,13 +58,39 @@ def _summary(record) -> str:
     return "\n".join(lines)
 
 
+def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
+    from parksim.planners import STRATEGIES, SUMO_ONLY_STRATEGIES
+
+    allowed = STRATEGIES + (SUMO_ONLY_STRATEGIES if args.backend == "sumo" else ())
+    name = args.strategy or scenario.strategy
+    if name in allowed:
+        return
+    where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
+    why = " (it runs on --backend sumo only)" if name in SUMO_ONLY_STRATEGIES else ""
+    raise BadInput(f"{where}: expected one of {', '.join(allowed)}, got {name!r}{why}")
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from parksim.episode import run_episode
     from parksim.scenario import load_scenario
 
+    from parksim.planners import SOLVERS
+    from parksim.planners.actions import ActionSpaceTooLarge
+
+    if args.seed < 0:
+        raise BadInput(f"--seed: expected a whole number >= 0, got {args.seed}")
+    if args.solver is not None and args.solver not in SOLVERS:
+        raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
+    _check_run_strategy(args, scenario)
     options = {"gui": True} if getattr(args, "gui", False) else {}
-    record = run_episode(scenario, args.strategy, args.seed, args.backend, args.solver, **options)
+    try:
+        record = run_episode(
+            scenario, args.strategy, args.seed, args.backend, args.solver, **options
+        )
+    except ActionSpaceTooLarge as err:
+        where = "--solver" if args.solver else f"{scenario.source}: planner.solver"
+        raise BadInput(f"{where}: 'enumerate' cannot run this lot: {err}") from None
     if args.plot:
         from parksim.plot import plot_episode
 
@@ -103,7 +132,9 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
     run = sub.add_parser("run", help="run one episode and print a summary")
     run.add_argument("scenario", help="scenario file (.toml)")
     run.add_argument("--strategy", help=f"one of {', '.join(STRATEGIES)}, sumo-reroute")
-    run.add_argument("--solver", choices=SOLVERS, help="game solver (default: the scenario's)")
+    run.add_argument(
+        "--solver", help=f"game solver: {', '.join(SOLVERS)} (default: the scenario's)"
+    )
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--backend", choices=("graph", "sumo"), default="graph")
     run.add_argument("--gui", action="store_true", help="sumo backend: watch in sumo-gui (traci)")

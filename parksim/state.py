@@ -5,13 +5,15 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
-
 
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE, Lot
 from parksim.occupancy import PLANNER_STREAM, stream
 from parksim.planners import SOLVERS, STRATEGIES, make_planner
+from parksim.planners.actions import ActionSpaceTooLarge
+from parksim.planners.base import directions
 from parksim.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
 
 STATE_KEYS = {"scenario", "layout", "costs", "planner", "strategy", "solver", "path", "seen",
@@ -23,26 +25,37 @@ class StateError(ValueError):
 
 
 def _fail(source: str, key: str, message: str) -> StateError:
+    """``FILE: key: expected X, got Y`` (the message holds the last part)."""
     return StateError(f"{source}: {key}: {message}")
 
 
 def check_path(lot: Lot, path: list[str], source: str = "<state>") -> None:
     """A legal drive from the entrance: admissible moves only, no aisle twice."""
     if not path or path[0] != ENTRANCE:
-        raise _fail(source, "path", f"must start at {ENTRANCE!r}, got {path[:1]}")
+        raise _fail(source, "path", f"expected a drive starting at {ENTRANCE!r}, got {path!r}")
     entered: set[int] = set()
     for i, nid in enumerate(path):
         if nid not in lot.nodes:
-            raise _fail(source, "path", f"{nid!r} is not a node of the lot")
+            raise _fail(
+                source, "path", f"expected node ids of the lot (entrance, r1c1..r{lot.rows}c"
+                f"{lot.columns}), got {nid!r}"
+            )
         if i == 0:
             continue
         prev = path[i - 2] if i > 1 else None
         if nid not in lot.next_nodes(prev, path[i - 1]):
-            raise _fail(source, "path", f"{path[i - 1]} -> {nid} is not an admissible move")
+            allowed = ", ".join(lot.next_nodes(prev, path[i - 1])) or "none"
+            raise _fail(
+                source, "path", f"expected an admissible move from {path[i - 1]} ({allowed}),"
+                f" got {path[i - 1]} -> {nid}"
+            )
         row = lot.aisle_of(nid)
         if row is not None and lot.aisle_of(path[i - 1]) is None:
             if row in entered:
-                raise _fail(source, "path", f"drives aisle {row} twice (at {nid})")
+                raise _fail(
+                    source, "path", f"expected each aisle driven at most once, got aisle {row}"
+                    f" entered again at {nid}"
+                )
             entered.add(row)
 
 
@@ -53,54 +66,94 @@ def knowledge_from_state(lot: Lot, state: Mapping[str, Any], source: str = "<sta
     check_path(lot, path, source)
     seen = state.get("seen", {})
     if not isinstance(seen, dict):
-        raise _fail(source, "seen", f"expected a table of node id -> free spots, got {seen!r}")
+        raise _fail(source, "seen", f"expected a table of node id: free spots, got {seen!r}")
     for nid, free in seen.items():
         if nid not in path:
-            raise _fail(source, "seen", f"{nid!r} is not on the path (only driven nodes are sensed)")
+            raise _fail(
+                source, f"seen.{nid}", "expected a node on the path (only driven nodes are"
+                " sensed), got a node the path does not reach"
+            )
         if isinstance(free, bool) or not isinstance(free, int) or not 0 <= free <= lot.capacity(nid):
             raise _fail(
-                source, "seen", f"{nid}: expected 0..{lot.capacity(nid)} free spots, got {free!r}"
+                source, f"seen.{nid}", f"expected 0..{lot.capacity(nid)} free spots (its"
+                f" capacity), got {free!r}"
             )
     for nid in path:
         if lot.nodes[nid].kind == "spot" and lot.capacity(nid) > 0 and nid not in seen:
-            raise _fail(source, "seen", f"no entry for {nid}, a spot node on the path")
-    counter = state.get("counter")
+            raise _fail(
+                source, f"seen.{nid}", f"expected the free spots sensed at {nid} (a spot node on"
+                " the path), got nothing (the entry is missing)"
+            )
+    if "counter" not in state:
+        raise _fail(
+            source, "counter", "expected the lot's free-spot counter (a whole number >= 0), got"
+            " nothing (the key is missing)"
+        )
+    counter = state["counter"]
     if isinstance(counter, bool) or not isinstance(counter, int) or counter < 0:
         raise _fail(source, "counter", f"expected a whole number >= 0, got {counter!r}")
     if counter > lot.n_spots:
-        raise _fail(source, "counter", f"{counter} free spots, but the lot holds {lot.n_spots}")
+        raise _fail(
+            source, "counter", f"expected at most {lot.n_spots} (the spots the lot holds), got"
+            f" {counter}"
+        )
     knowledge = Knowledge.at_entrance(counter)
     for nid in path[1:]:
         knowledge = knowledge.arrive(nid, int(seen.get(nid, 0)), counter)
     seen_free = knowledge.free_seen_in_lap()
     if counter < seen_free:
         raise _fail(
-            source, "counter", f"{counter} contradicts the {seen_free} free spots sensed on the path"
+            source, "counter", f"expected at least {seen_free} (the free spots sensed on the"
+            f" path), got {counter}"
         )
     room = seen_free + sum(lot.capacity(n) for n in knowledge.unvisited_spot_nodes(lot))
     if counter > room:
         raise _fail(
             source,
             "counter",
-            f"{counter} free spots cannot fit: {seen_free} seen plus {room - seen_free} unvisited",
+            f"expected at most {room} ({seen_free} free spots seen plus {room - seen_free}"
+            f" unvisited), got {counter}",
+        )
+    unvisited = knowledge.unvisited_aisles(lot)
+    if unvisited and not directions(lot, knowledge):
+        raise _fail(
+            source, "path", "expected a drive from which every aisle can still be covered,"
+            f" got one that strands the car at {knowledge.here} (aisle"
+            f"{'s' if len(unvisited) > 1 else ''} {', '.join(map(str, sorted(unvisited)))}"
+            " out of reach without a U-turn)"
         )
     return knowledge
 
 
 def _scenario(state: Mapping[str, Any], source: str) -> Scenario:
     if "scenario" in state and "layout" in state:
-        raise _fail(source, "scenario", "give a scenario file or an inline layout, not both")
+        raise _fail(source, "scenario", "expected a scenario file or an inline layout, got both")
     try:
         if "scenario" in state:
             if not isinstance(state["scenario"], str):
                 raise _fail(source, "scenario", f"expected a file path, got {state['scenario']!r}")
-            return load_scenario(state["scenario"])
+            try:
+                return load_scenario(_scenario_path(state["scenario"], source))
+            except ScenarioError as err:
+                raise _fail(source, "scenario", str(err)) from None
         if "layout" in state:
             inline = {k: state[k] for k in ("layout", "costs", "planner") if k in state}
             return parse_scenario(inline, f"{source} (inline)")
     except ScenarioError as err:
         raise StateError(str(err)) from None
-    raise _fail(source, "scenario", "missing: name a scenario file or give a layout inline")
+    raise _fail(
+        source, "scenario", "expected a scenario file or an inline layout, got neither (both missing)"
+    )
+
+
+def _scenario_path(name: str, source: str) -> Path:
+    """A scenario named in a state: as given (from the working directory), else next to the
+    state file."""
+    path = Path(name)
+    if path.exists() or path.is_absolute() or source.startswith("<"):
+        return path
+    beside = Path(source).parent / path
+    return beside if beside.exists() else path
 
 
 def decide_from_json(text: str, source: str = "<state>") -> dict:
@@ -113,15 +166,22 @@ def decide_from_json(text: str, source: str = "<state>") -> dict:
         raise StateError(f"{source}: expected a JSON object, got {type(state).__name__}")
     unknown = sorted(set(state) - STATE_KEYS)
     if unknown:
-        raise StateError(f"{source}: unknown key {unknown[0]} (known: {', '.join(sorted(STATE_KEYS))})")
+        raise StateError(
+            f"{source}: {unknown[0]}: expected a key of a decision state"
+            f" ({', '.join(sorted(STATE_KEYS))}), got an unknown key"
+        )
     scenario = _scenario(state, source)
     strategy = state.get("strategy", scenario.strategy)
-    if strategy == "oracle" or strategy not in STRATEGIES:
+    if not isinstance(strategy, str) or strategy == "oracle" or strategy not in STRATEGIES:
         choices = ", ".join(s for s in STRATEGIES if s != "oracle")
-        raise _fail(source, "strategy", f"unknown or unusable strategy {strategy!r}; choose one of {choices}")
+        why = " (the oracle needs the true occupancy, which a state does not hold)"
+        raise _fail(
+            source, "strategy",
+            f"expected one of {choices}{why if strategy == 'oracle' else ''}, got {strategy!r}",
+        )
     solver = state.get("solver", scenario.planner.solver)
-    if solver not in SOLVERS:
-        raise _fail(source, "solver", f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
+    if not isinstance(solver, str) or solver not in SOLVERS:
+        raise _fail(source, "solver", f"expected one of {', '.join(SOLVERS)}, got {solver!r}")
     seed = state.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise _fail(source, "seed", f"expected a whole number >= 0, got {seed!r}")
@@ -129,7 +189,10 @@ def decide_from_json(text: str, source: str = "<state>") -> dict:
     knowledge = knowledge_from_state(ctx.lot, state, source)
     planner = make_planner(strategy, ctx)
     start = time.perf_counter()
-    decision = planner.decide(knowledge, stream(seed, PLANNER_STREAM))
+    try:
+        decision = planner.decide(knowledge, stream(seed, PLANNER_STREAM))
+    except ActionSpaceTooLarge as err:
+        raise _fail(source, "solver", f"'enumerate' cannot answer this state: {err}") from None
     answer = decision.to_json()
     answer["ms"] = round((time.perf_counter() - start) * 1000.0, 3)
     return answer

@@ -39,12 +39,12 @@ class UnknownStrategy(ValueError):
 def check_strategy(name: str, allow_sumo: bool = False) -> None:
     known = STRATEGIES + (SUMO_ONLY_STRATEGIES if allow_sumo else ())
     if name not in known:
-        raise UnknownStrategy(f"unknown strategy {name!r}; choose one of {', '.join(known)}")
+        raise UnknownStrategy(f"strategy: expected one of {', '.join(known)}, got {name!r}")
 
 
 def check_solver(name: str) -> None:
     if name not in SOLVERS:
-        raise UnknownStrategy(f"unknown solver {name!r}; choose one of {', '.join(SOLVERS)}")
+        raise UnknownStrategy(f"solver: expected one of {', '.join(SOLVERS)}, got {name!r}")
 
 
 def make_planner(
