@@ -3,6 +3,11 @@
 All of them sense only what the car passes and drive only admissible walks. The aisle a
 heuristic heads for is reached by the cheapest admissible walk; inside an aisle the only move is
 forward. "Door order" means the aisles sorted by how near they come to the door.
+
+The heuristics that pass free spots on purpose (prudent, optimistic) read the lot's counter, as
+every strategy may (SPEC section 2): they never pass a free spot when the counter leaves none
+for the nodes not yet visited (``n_a = 0``). Passing it then could only end the search without
+a spot: on a one-aisle lot, or after the last aisle, no admissible walk leads back to it.
 """
 
 from __future__ import annotations
@@ -94,7 +99,8 @@ class PrudentPlanner:
     Drives the aisle nearest the door first and passes the first free spot it meets there,
     hoping for one nearer the door. A later free spot in that aisle is taken if it is nearer the
     door than every free spot passed. Failing that, it goes on through the aisles in door order
-    and takes the first free spot met.
+    and takes the first free spot met. It takes a free spot it would pass when the counter says
+    no other is left ahead (``n_a = 0``).
     """
 
     ctx: PlanContext
@@ -104,7 +110,7 @@ class PrudentPlanner:
         lot, costs = self.ctx.lot, self.ctx.costs
         door_aisle = aisles_by_door(lot)[0]
         if knowledge.free_here() > 0:
-            if lot.aisle_of(knowledge.here) != door_aisle:
+            if lot.aisle_of(knowledge.here) != door_aisle or knowledge.n_available(lot) == 0:
                 return _park_here(self.ctx, knowledge)
             passed = [
                 n
@@ -120,7 +126,8 @@ class PrudentPlanner:
 @dataclass
 class OptimisticPlanner:
     """optimistic: heads for the door end of the aisle nearest the door, passing every free
-    spot on the way, and takes the first free spot met from there on (in door order)."""
+    spot on the way, and takes the first free spot met from there on (in door order). It takes
+    a free spot it would pass when the counter says no other is left ahead (``n_a = 0``)."""
 
     ctx: PlanContext
     name: str = "optimistic"
@@ -130,7 +137,7 @@ class OptimisticPlanner:
         door_aisle = aisles_by_door(lot)[0]
         door_end = min(lot.aisle_nodes(door_aisle), key=lambda n: (costs.terminal[n], n))
         reached = door_end in knowledge.path or knowledge.lap_start > 0
-        if knowledge.free_here() > 0 and reached:
+        if knowledge.free_here() > 0 and (reached or knowledge.n_available(lot) == 0):
             return _park_here(self.ctx, knowledge)
         return _drive(self.ctx, knowledge, _next_in_door_order(lot, knowledge))
 
