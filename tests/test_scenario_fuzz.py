@@ -1,0 +1,247 @@
+"""Generated scenario files, valid and broken.
+
+Valid ones load and run an episode to an outcome (parked whenever a spot is free: the lot is
+static). Broken ones (a key dropped, a wrong type, a number out of range, an unknown key,
+garbage) fail with :class:`ScenarioError`, exit code 2 and one line through the CLI, never
+another exception. Lots stay small (<= 4 aisles, <= 8 columns) so the whole file is quick.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from parksim.cli import main
+from parksim.episode import run_graph_episode
+from parksim.lot import CORNERS
+from parksim.planners import SOLVERS, STRATEGIES
+from parksim.planners.actions import ActionSpaceTooLarge
+from parksim.record import OUTCOMES
+from parksim.scenario import SCHEMA, ScenarioError, load_scenario
+
+FUZZ = settings(
+    max_examples=60,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+
+
+# --- a small TOML writer (the standard library reads TOML but does not write it) ----------
+def _value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "nan"
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v)  # a TOML basic string
+    if isinstance(v, list):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{json.dumps(k)} = {_value(x)}" for k, x in v.items()) + "}"
+    raise TypeError(v)
+
+
+def to_toml(data: dict) -> str:
+    lines = [f"{json.dumps(k)} = {_value(v)}" for k, v in data.items() if not isinstance(v, dict)]
+    for section, table in data.items():
+        if isinstance(table, dict):
+            lines.append(f"[{json.dumps(section)}]")
+            lines += [f"{json.dumps(k)} = {_value(v)}" for k, v in table.items()]
+    return "\n".join(lines) + "\n"
+
+
+# --- valid scenarios ---------------------------------------------------------------------
+@st.composite
+def valid_scenarios(draw) -> dict:
+    rows = draw(st.integers(1, 4))
+    columns = draw(st.integers(3, 8))
+    spots_per_node = draw(st.sampled_from([1, 2]))
+    layout = {"rows": rows, "columns": columns, "spots_per_node": spots_per_node,
+              "entrance": draw(st.sampled_from(CORNERS))}
+    if draw(st.booleans()):
+        layout["row_gap"] = draw(st.floats(0.5, 20.0))
+        layout["col_gap"] = draw(st.floats(0.5, 5.0))
+    layout["door"] = draw(st.one_of(
+        st.sampled_from(CORNERS),
+        st.builds(lambda r, c: f"r{r}c{c}", st.integers(1, rows), st.integers(1, columns)),
+        st.builds(lambda x, y: [x, y], st.floats(-2.0, 5.0), st.floats(-2.0, 5.0)),
+    ))
+    if draw(st.booleans()):  # a row against a wall, a node without spots
+        layout["sides"] = {f"r{draw(st.integers(1, rows))}": draw(st.sampled_from(["u", "d"]))}
+    n_spots = rows * (columns - 2) * spots_per_node  # sides only take spots away from here
+    if "sides" in layout:
+        n_spots -= (columns - 2) * (spots_per_node - 1)
+    occupancy = draw(st.one_of(
+        st.builds(lambda n: {"mode": "random", "free_count": n}, st.integers(0, n_spots)),
+        st.builds(lambda f: {"mode": "random", "free_fraction": f}, st.floats(0.0, 1.0)),
+        st.just({"mode": "fixed", "free": []}),
+    ))
+    strategy = draw(st.sampled_from(STRATEGIES))
+    solver = draw(st.sampled_from(SOLVERS))
+    planner = {"strategy": strategy, "solver": solver,
+               "sample_actions": draw(st.integers(1, 20)),
+               "sample_arrangements": draw(st.integers(1, 50)),
+               "enumerate_max_arrangements": 5000}
+    costs = {"edge_cost": draw(st.sampled_from(["unit", "euclidean"])),
+             "w_running": draw(st.floats(0.0, 5.0)), "w_terminal": draw(st.floats(0.0, 20.0))}
+    episode = {"patience_s": draw(st.floats(0.0, 600.0)), "speed_mps": draw(st.floats(0.5, 10.0))}
+    data = {"name": "fuzz", "layout": layout, "costs": costs, "occupancy": occupancy,
+            "planner": planner, "episode": episode}
+    if draw(st.booleans()):
+        data["sweep"] = {"seeds": draw(st.sampled_from(["0..3", "5", "1,2,3"])),
+                         "strategies": draw(st.lists(st.sampled_from(STRATEGIES), min_size=1,
+                                                     max_size=3))}
+    return data
+
+
+def write(tmp_path: Path, text: str | bytes, name: str = "fuzz.toml") -> Path:
+    path = tmp_path / name
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    return path
+
+
+@FUZZ
+@given(data=valid_scenarios(), seed=st.integers(0, 2**16))
+def test_valid_scenarios_run_to_an_outcome(tmp_path, data, seed):
+    sc = load_scenario(write(tmp_path, to_toml(data)))
+    strategy = data["planner"]["strategy"]
+    try:
+        record = run_graph_episode(sc, strategy, seed)
+    except ActionSpaceTooLarge:  # the enumerate solver's documented refusal (exit 2 in the CLI)
+        assert data["planner"]["solver"] == "enumerate"
+        return
+    assert record.outcome in OUTCOMES
+    if record.free_at_entry > 0:
+        assert record.outcome == "parked"
+    else:
+        assert record.outcome == "no_spot"
+        assert record.search_time_s == sc.episode.patience_s
+
+
+@settings(max_examples=15, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(data=valid_scenarios())
+def test_valid_scenarios_through_the_cli(tmp_path, capsys, data):
+    path = write(tmp_path, to_toml(data))
+    code = main(["run", str(path), "--json"])
+    captured = capsys.readouterr()
+    if code == 2:  # only the enumerate solver may refuse a valid scenario
+        assert "'enumerate' cannot run this lot" in captured.err
+    else:
+        assert code == 0, captured.err
+        assert json.loads(captured.out)["outcome"] in OUTCOMES
+
+
+# --- broken scenarios --------------------------------------------------------------------
+UNKNOWN_KEYS = st.text(alphabet="abcdefghijklmnopqrstuvwxyz_", min_size=1, max_size=12)
+WRONG_FOR = {  # a value of the wrong type for each kind of key
+    "int": ["3", [1], {"a": 1}, True, 2.5],
+    "float": ["x", [1.0], True, {"a": 1}],
+    "str": [5, 1.5, ["a"], True],
+    "list[str]": [3, "r1c2", [1, 2]],
+    "list[float]": ["x", 3, [], ["a"]],
+    "point": [5, True, [1.0], [1.0, 2.0, 3.0], ["a", "b"]],
+    "table": [3, "x", [1]],
+}
+
+
+def _out_of_range(spec) -> list:
+    values = []
+    if spec.minimum is not None:
+        values.append(spec.minimum - 1)
+        values.append(-1e12 if spec.kind == "float" else -10**9)
+    if spec.positive:
+        values.append(0)
+    if spec.maximum is not None:
+        values.append(spec.maximum + 1)
+    if spec.kind == "float":
+        values.append(math.nan)
+    if spec.choices:
+        values.append("no-such-" + spec.choices[0])
+    return values
+
+
+@st.composite
+def broken_scenarios(draw) -> str | bytes:
+    """A valid scenario with one mutation that makes it certainly invalid."""
+    data = draw(valid_scenarios())
+    kind = draw(st.sampled_from(["drop", "wrong_type", "out_of_range", "unknown_key",
+                                 "garbage"]))
+    if kind == "drop":
+        target = draw(st.sampled_from(["layout", "rows", "columns"]))
+        if target == "layout":
+            del data["layout"]
+        else:
+            del data["layout"][target]
+    elif kind in ("wrong_type", "out_of_range"):
+        candidates = [(s, k) for s, keys in SCHEMA.items() for k, spec in keys.items()
+                      if kind == "wrong_type" or _out_of_range(spec)]
+        section, key = draw(st.sampled_from(candidates))
+        spec = SCHEMA[section][key]
+        pool = WRONG_FOR[spec.kind] if kind == "wrong_type" else _out_of_range(spec)
+        value = draw(st.sampled_from(pool))
+        table = data if section == "" else data.setdefault(section, {})
+        table[key] = value
+    elif kind == "unknown_key":
+        section = draw(st.sampled_from(sorted(SCHEMA)))
+        known = set(SCHEMA[section]) | (set(SCHEMA) if section == "" else set())
+        key = draw(UNKNOWN_KEYS.filter(lambda k: k not in known))
+        table = data if section == "" else data.setdefault(section, {})
+        table[key] = draw(st.sampled_from([1, "x", 2.5, [1]]))
+    else:
+        text = to_toml(data)
+        cut = draw(st.integers(0, len(text)))
+        junk = draw(st.sampled_from(["[[[", "= =", "[layout]\n", "\x00", "rows = = 3",
+                                     '"unterminated', "[layout\n", "\n[layout]\nrows = 1\n"]))
+        broken = text[:cut] + junk + text[cut:]
+        if draw(st.booleans()):
+            return draw(st.binary(max_size=64)) + b"\xff"  # never valid UTF-8 at the end
+        return broken if "[layout]" in junk else junk + broken  # a duplicate table or bad start
+    return to_toml(data)
+
+
+@settings(max_examples=150, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(text=broken_scenarios())
+def test_broken_scenarios_fail_cleanly(tmp_path, capsys, text):
+    path = write(tmp_path, text)
+    with pytest.raises(ScenarioError) as caught:
+        load_scenario(path)
+    assert str(caught.value).startswith(f"{path}: ")
+    assert main(["run", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"parksim: error: {path}: ")
+
+
+@settings(max_examples=100, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(data=valid_scenarios(), section=st.sampled_from(sorted(SCHEMA)),
+       value=st.one_of(st.none(), st.integers(-10**6, 10**6), st.floats(allow_nan=True),
+                       st.text(max_size=8), st.lists(st.integers(0, 3), max_size=3),
+                       st.booleans()),
+       data_key=st.data())
+def test_any_single_change_loads_or_fails_with_scenario_error(tmp_path, data, section, value,
+                                                              data_key):
+    """Set any key to anything (or drop it): the scenario loads, or a ScenarioError says why."""
+    keys = sorted(SCHEMA[section])
+    key = data_key.draw(st.sampled_from(keys))
+    table = data if section == "" else data.setdefault(section, {})
+    if value is None:
+        table.pop(key, None)
+    else:
+        table[key] = value
+    try:
+        load_scenario(write(tmp_path, to_toml(data)))
+    except ScenarioError:
+        pass
