@@ -72,10 +72,9 @@ def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from parksim.episode import run_episode
-    from parksim.scenario import load_scenario
-
     from parksim.planners import SOLVERS
     from parksim.planners.actions import ActionSpaceTooLarge
+    from parksim.scenario import load_scenario
 
     if args.seed < 0:
         raise BadInput(f"--seed: expected a whole number >= 0, got {args.seed}")

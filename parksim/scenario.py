@@ -21,7 +21,6 @@ from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, node_id
 from parksim.planners import SOLVERS, STRATEGIES, PlannerSettings
 from parksim.planners.base import PlanContext
 
-
 # Bounds that keep a lot buildable in well under a second (100 x 1000 nodes takes about 0.6 s).
 MAX_ROWS = 100
 MAX_COLUMNS = 1000
@@ -286,7 +285,8 @@ def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
         return float(number(value, False))
     if kind == "str":
         if not isinstance(value, str):
-            raise fail("a string" + (f" (one of {', '.join(spec.choices)})" if spec.choices else ""))
+            choices = f" (one of {', '.join(spec.choices)})" if spec.choices else ""
+            raise fail("a string" + choices)
         if spec.choices and value not in spec.choices:
             raise fail()
         return value
@@ -352,7 +352,8 @@ def _section(source: str, data: Mapping[str, Any], name: str) -> dict[str, Any]:
 
 
 def _corner_node(corner: str, rows: int, cols: int) -> str:
-    return node_id(rows if corner.startswith("bottom") else 1, cols if corner.endswith("right") else 1)
+    row = rows if corner.startswith("bottom") else 1
+    return node_id(row, cols if corner.endswith("right") else 1)
 
 
 def _layout(source: str, raw: dict[str, Any]) -> Layout:
@@ -529,7 +530,8 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
     known_strategies = STRATEGIES + ("sumo-reroute",)
     for s in sweep_raw["strategies"]:
         if s not in known_strategies:
-            raise _fail(source, "sweep", "strategies", f"strategies from {', '.join(known_strategies)}", s)
+            expected = f"strategies from {', '.join(known_strategies)}"
+            raise _fail(source, "sweep", "strategies", expected, s)
     for occ in sweep_raw["occupancy"]:
         if not 0 <= occ <= 1:
             raise _fail(source, "sweep", "occupancy", "occupied fractions in [0, 1]", occ)

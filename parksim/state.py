@@ -142,7 +142,8 @@ def _scenario(state: Mapping[str, Any], source: str) -> Scenario:
     except ScenarioError as err:
         raise StateError(str(err)) from None
     raise _fail(
-        source, "scenario", "expected a scenario file or an inline layout, got neither (both missing)"
+        source, "scenario", "expected a scenario file or an inline layout, got neither"
+        " (both missing)"
     )
 
 

@@ -21,7 +21,8 @@ from parksim.state import check_path, decide_from_json
 
 ROOT = Path(__file__).resolve().parents[1]
 GAME = ("guarded", "secure")
-PLAYS = [(s, "exact") for s in STRATEGIES] + [(s, v) for s in GAME for v in ("enumerate", "sampled")]
+PLAYS = [(s, "exact") for s in STRATEGIES]
+PLAYS += [(s, v) for s in GAME for v in ("enumerate", "sampled")]
 PLAY_IDS = [f"{s}-{v}" if s in GAME else s for s, v in PLAYS]
 TIMING = ("planner_ms_mean", "planner_ms_max")
 
@@ -231,3 +232,17 @@ def test_seeds_change_the_occupancy_not_the_strategy_pairing():
     assert len(set(by_seed.values())) > 1
     for strategy, solver in PLAYS:  # paired comparison: same occupancy, same oracle cost
         assert run_graph_episode(sc, strategy, 2, solver).oracle_cost == by_seed[2]
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+@pytest.mark.parametrize("seed", [7, 21, 25])
+def test_oracle_with_no_running_cost(seed):
+    """Regression: with w_r = 0 the oracle priced unreachable nodes 0 * inf = nan, argmin picked
+    one, and it drove on by the tie-break order, parking above its own lower bound."""
+    sc = parse_scenario({"layout": {"rows": 2, "columns": 6}, "costs": {"w_running": 0.0},
+                         "occupancy": {"free_fraction": 0.2}}, "edge.toml")
+    record = run_graph_episode(sc, "oracle", seed)
+    assert record.outcome == "parked"
+    assert record.cost == pytest.approx(record.oracle_cost)
+    for strategy, solver in PLAYS:
+        assert run_graph_episode(sc, strategy, seed, solver).cost >= record.oracle_cost - 1e-9

@@ -380,4 +380,6 @@ def test_subprocess_bad_scenario(tmp_path):
 def test_subprocess_bad_state_on_stdin():
     result = _cli("decide", "-", stdin=json.dumps({**GOOD_STATE, "counter": -2}))
     assert result.returncode == 2
-    assert result.stderr == "parksim: error: <stdin>: counter: expected a whole number >= 0, got -2\n"
+    assert result.stderr == (
+        "parksim: error: <stdin>: counter: expected a whole number >= 0, got -2\n"
+    )

@@ -35,7 +35,13 @@ class OraclePlanner:
         blocked = knowledge.visited_aisles(lot)
         routes = reach(geo, knowledge.prev, here, blocked)
         run = routes.costs()
-        total = costs.w_running * run + costs.w_terminal * geo.terminal
+        # unreachable nodes cost inf, also when w_r = 0 (0 * inf would be nan, which argmin picks)
+        reachable = np.isfinite(run)
+        total = np.where(
+            reachable,
+            costs.w_running * np.where(reachable, run, 0.0) + costs.w_terminal * geo.terminal,
+            INF,
+        )
         free = np.array([n in self.free_nodes and n != here for n in lot.spot_nodes])
         if free.any():
             masked = np.where(free, total, INF)
