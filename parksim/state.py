@@ -130,6 +130,12 @@ def _scenario(state: Mapping[str, Any], source: str) -> Scenario:
         raise _fail(source, "scenario", "expected a scenario file or an inline layout, got both")
     try:
         if "scenario" in state:
+            for key in ("costs", "planner"):
+                if key in state:
+                    raise _fail(
+                        source, key, "expected it only with an inline layout (a scenario file declares"
+                        f" its own [{key}]), got it with a scenario file",
+                    )
             if not isinstance(state["scenario"], str):
                 raise _fail(source, "scenario", f"expected a file path, got {state['scenario']!r}")
             try:

@@ -286,6 +286,9 @@ STATE_CASES = {
                             "counter": 25},
                            ["counter: expected at most 24 (0 free spots seen plus 24 unvisited),"
                             " got 25"]),
+    "costs_with_scenario_file": ({"costs": {"w_running": 2.0}},
+                                 ["costs: expected it only with an inline layout",
+                                  "got it with a scenario file"]),
     "inline_layout_bad": ({"scenario": MISSING, "layout": {"rows": "x", "columns": 8}},
                           ["(inline): layout.rows: expected an integer", "got 'x'"]),
     "inline_costs_bad": ({"scenario": MISSING, "layout": {"rows": 3, "columns": 8},
