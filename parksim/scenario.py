@@ -1,7 +1,7 @@
 """Scenario files (TOML): every key, its type, default and meaning, in one place (:data:`SCHEMA`).
 
 ``parksim keys`` prints this table. A scenario is validated as it is read; each problem raises
-:class:`ScenarioError` naming the file, the key and what was expected.
+:class:`ScenarioError` with one message of the form ``FILE: section.key: expected X, got Y``.
 """
 
 from __future__ import annotations
@@ -622,8 +622,9 @@ def keys_table() -> str:
         lines.append(f"[{section}]" if section else "(top level)")
         for key, spec in keys.items():
             default = "required" if spec.required else f"default {spec.default!r}"
-            choices = f" One of: {', '.join(spec.choices)}." if spec.choices else ""
-            lines.append(f"  {key:<28} {spec.kind:<11} {default}. {spec.doc}{choices}")
+            ruled = spec.kind in ("int", "float") or spec.choices
+            rule = f" Must be {spec.expected()}." if ruled else ""
+            lines.append(f"  {key:<28} {spec.kind:<11} {default}. {spec.doc}{rule}")
         lines.append("")
     return "\n".join(lines)
 
