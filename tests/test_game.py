@@ -138,7 +138,7 @@ def test_game_strategies_park_whenever_the_lot_has_a_free_spot(state):
 def test_planner_settings_reach_the_planners():
     ctx_settings = PlannerSettings(solver="sampled", sample_actions=3, sample_arrangements=5)
     assert ctx_settings.sample_actions == 3
-    with pytest.raises(ValueError, match="unknown solver"):
+    with pytest.raises(ValueError, match="solver: expected one of exact, enumerate, sampled"):
         from parksim.costs import CostSettings, build_costs
         from parksim.lot import Layout, build_lot
 
