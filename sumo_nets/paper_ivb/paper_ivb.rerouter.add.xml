@@ -1,0 +1,67 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<additional>
+    <rerouter id="parking" edges="entrance r3c7.w r1c2.e r1c2.w r1c3.e r1c3.w r1c4.e r1c4.w r1c5.e r1c5.w r1c6.e r1c6.w r1c1.w r1c7.e r1c1.n r1c7.n r2c2.e r2c2.w r2c3.e r2c3.w r2c4.e r2c4.w r2c5.e r2c5.w r2c6.e r2c6.w r2c1.w r2c7.e r2c1.s r2c1.n r2c7.s r2c7.n r3c2.e r3c2.w r3c3.e r3c3.w r3c4.e r3c4.w r3c5.e r3c5.w r3c6.e r3c6.w r3c1.w r3c7.e r3c1.s r3c7.s" vTypes="ego">
+        <interval begin="0" end="1e9">
+            <parkingAreaReroute id="r1c2u.e" visible="false"/>
+            <parkingAreaReroute id="r1c2u.w" visible="false"/>
+            <parkingAreaReroute id="r1c2d.e" visible="false"/>
+            <parkingAreaReroute id="r1c2d.w" visible="false"/>
+            <parkingAreaReroute id="r1c3u.e" visible="false"/>
+            <parkingAreaReroute id="r1c3u.w" visible="false"/>
+            <parkingAreaReroute id="r1c3d.e" visible="false"/>
+            <parkingAreaReroute id="r1c3d.w" visible="false"/>
+            <parkingAreaReroute id="r1c4u.e" visible="false"/>
+            <parkingAreaReroute id="r1c4u.w" visible="false"/>
+            <parkingAreaReroute id="r1c4d.e" visible="false"/>
+            <parkingAreaReroute id="r1c4d.w" visible="false"/>
+            <parkingAreaReroute id="r1c5u.e" visible="false"/>
+            <parkingAreaReroute id="r1c5u.w" visible="false"/>
+            <parkingAreaReroute id="r1c5d.e" visible="false"/>
+            <parkingAreaReroute id="r1c5d.w" visible="false"/>
+            <parkingAreaReroute id="r1c6u.e" visible="false"/>
+            <parkingAreaReroute id="r1c6u.w" visible="false"/>
+            <parkingAreaReroute id="r1c6d.e" visible="false"/>
+            <parkingAreaReroute id="r1c6d.w" visible="false"/>
+            <parkingAreaReroute id="r2c2u.e" visible="false"/>
+            <parkingAreaReroute id="r2c2u.w" visible="false"/>
+            <parkingAreaReroute id="r2c2d.e" visible="false"/>
+            <parkingAreaReroute id="r2c2d.w" visible="false"/>
+            <parkingAreaReroute id="r2c3u.e" visible="false"/>
+            <parkingAreaReroute id="r2c3u.w" visible="false"/>
+            <parkingAreaReroute id="r2c3d.e" visible="false"/>
+            <parkingAreaReroute id="r2c3d.w" visible="false"/>
+            <parkingAreaReroute id="r2c4u.e" visible="false"/>
+            <parkingAreaReroute id="r2c4u.w" visible="false"/>
+            <parkingAreaReroute id="r2c4d.e" visible="false"/>
+            <parkingAreaReroute id="r2c4d.w" visible="false"/>
+            <parkingAreaReroute id="r2c5u.e" visible="false"/>
+            <parkingAreaReroute id="r2c5u.w" visible="false"/>
+            <parkingAreaReroute id="r2c5d.e" visible="false"/>
+            <parkingAreaReroute id="r2c5d.w" visible="false"/>
+            <parkingAreaReroute id="r2c6u.e" visible="false"/>
+            <parkingAreaReroute id="r2c6u.w" visible="false"/>
+            <parkingAreaReroute id="r2c6d.e" visible="false"/>
+            <parkingAreaReroute id="r2c6d.w" visible="false"/>
+            <parkingAreaReroute id="r3c2u.e" visible="false"/>
+            <parkingAreaReroute id="r3c2u.w" visible="false"/>
+            <parkingAreaReroute id="r3c2d.e" visible="false"/>
+            <parkingAreaReroute id="r3c2d.w" visible="false"/>
+            <parkingAreaReroute id="r3c3u.e" visible="false"/>
+            <parkingAreaReroute id="r3c3u.w" visible="false"/>
+            <parkingAreaReroute id="r3c3d.e" visible="false"/>
+            <parkingAreaReroute id="r3c3d.w" visible="false"/>
+            <parkingAreaReroute id="r3c4u.e" visible="false"/>
+            <parkingAreaReroute id="r3c4u.w" visible="false"/>
+            <parkingAreaReroute id="r3c4d.e" visible="false"/>
+            <parkingAreaReroute id="r3c4d.w" visible="false"/>
+            <parkingAreaReroute id="r3c5u.e" visible="false"/>
+            <parkingAreaReroute id="r3c5u.w" visible="false"/>
+            <parkingAreaReroute id="r3c5d.e" visible="false"/>
+            <parkingAreaReroute id="r3c5d.w" visible="false"/>
+            <parkingAreaReroute id="r3c6u.e" visible="false"/>
+            <parkingAreaReroute id="r3c6u.w" visible="false"/>
+            <parkingAreaReroute id="r3c6d.e" visible="false"/>
+            <parkingAreaReroute id="r3c6d.w" visible="false"/>
+        </interval>
+    </rerouter>
+</additional>
