@@ -1,0 +1,370 @@
+"""Driving the ego through SUMO, one edge at a time, on a planner's decisions (SPEC section 6).
+
+Each time the ego enters the edge of a graph node it senses that node's spots, reads the lot's
+counter (the free spots left by SUMO's parking occupancy), and asks the planner, which gets
+nothing else from SUMO. The controller then books the stop (``setParkingAreaStop`` on a free
+area of this edge) or extends the route to the next node. A target taken before the ego gets
+there leads to a new decision at once (a *replan*), never to a car waiting in the aisle.
+
+The ``sumo-reroute`` baseline instead leaves the ego to SUMO's own ``parkingAreaReroute``.
+
+SUMO runs in-process through libsumo; ``gui=True`` runs sumo-gui through traci instead. Either
+way the simulation is closed in ``finally``: a second libsumo ``start()`` would silently restart.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from parksim.knowledge import Knowledge
+from parksim.lot import ENTRANCE
+from parksim.planners import Planner
+from parksim.scenario import Scenario
+from parksim.sumo.netgen import NetFiles, NetMap
+from parksim.sumo.traffic import Traffic, sumo_errors
+
+EGO = "ego"
+EGO_TYPE = "ego"
+PARK_DURATION_S = 1e6
+SETTLE_LIMIT_S = 60.0  # at most this long to get the pre-filled cars into their stalls
+SEARCH_LIMIT_S = 3600.0  # simulated search time before an episode ends as timeout
+
+
+class SumoUnavailable(RuntimeError):
+    """SUMO cannot be started as asked (e.g. the GUI without a display)."""
+
+
+def step_length(scenario: Scenario, netmap: NetMap) -> float:
+    """The scenario's step, halved until the shortest edge is at least 2 x speed x step long,
+    so that the ego can never skip a whole edge between two steps (SUMO_NOTES gotcha 2)."""
+    dt = scenario.traffic.step_length
+    speed = scenario.episode.speed_mps or 4.0
+    while 2 * speed * dt > netmap.segment_length + 1e-9 and dt > 0.01:
+        dt /= 2
+    return dt
+
+
+def sumo_version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    for name in ("libsumo", "eclipse-sumo", "traci"):
+        try:
+            return version(name)
+        except PackageNotFoundError:
+            continue
+    return ""
+
+
+@contextmanager
+def open_sumo(
+    files: NetFiles, dt: float, seed: int, gui: bool = False, rerouter: bool = False
+) -> Iterator[object]:
+    """Start SUMO on a generated net; yields the API module (libsumo, or traci for the GUI)."""
+    additional = str(files.additional) + (f",{files.rerouter}" if rerouter else "")
+    args = [
+        "-n", str(files.net), "-a", additional,
+        "--step-length", f"{dt:g}", "--seed", str(int(seed) % 2**31),
+        "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+        "--time-to-teleport", "-1",
+    ]
+    if gui:
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise SumoUnavailable(
+                "--gui needs a display (DISPLAY is not set): run without --gui, or under xvfb-run"
+            )
+        import sumolib
+        import traci as api
+
+        api.start([sumolib.checkBinary("sumo-gui"), *args, "--start", "true",
+                   "--quit-on-end", "true", "--delay", "50"])
+    else:
+        import libsumo as api
+
+        api.start(["sumo", *args])
+    try:
+        yield api
+    finally:
+        api.close()
+
+
+@dataclass
+class Outcome:
+    """What one SUMO run measured; :mod:`parksim.sumo.episode` turns it into the record."""
+
+    outcome: str = "timeout"
+    path: list[str] = field(default_factory=lambda: [ENTRANCE])
+    parked_node: str | None = None
+    parked_spot: str | None = None
+    free_at_entry: int = 0
+    free_nodes_at_entry: frozenset[str] = frozenset()
+    drive_m: float = 0.0
+    search_time_s: float = 0.0
+    walk_m: float = math.nan
+    cycles: int = 0
+    replans: int = 0
+    laps: int = 1
+    times: list[float] = field(default_factory=list)
+    approximate: bool = False
+    error: str = ""
+
+
+DecisionHook = Callable[["EgoRun", Knowledge], None]
+
+
+@dataclass
+class EgoRun:
+    """One ego in one running simulation (with its background traffic)."""
+
+    api: object
+    netmap: NetMap
+    scenario: Scenario
+    traffic: Traffic
+    door_xy: tuple[float, float]
+    on_decision: DecisionHook | None = None  # called at every decision, after sensing
+    on_booked: Callable[[EgoRun, str], None] | None = None  # called when a stop is booked
+
+    def __post_init__(self) -> None:
+        self.errors = sumo_errors(self.api)
+        self.lot = self.netmap.lot
+        self.out = Outcome()
+        self.target: str | None = None  # the spot booked
+        self.target_area: str | None = None
+
+    # --- lot state, as the ego may know it --------------------------------------------
+    def counter(self) -> int:
+        """The lot's free-spot counter: spots less SUMO's parking occupancy."""
+        pa = self.api.parkingarea
+        occupied = sum(pa.getVehicleCount(a) for a in self.netmap.all_areas)
+        return self.lot.n_spots - occupied
+
+    def free_spots_at(self, node: str) -> list[str]:
+        return [f"{node}{side}" for side in self.lot.nodes[node].sides
+                if not self.traffic.spot_taken(f"{node}{side}")]
+
+    def free_nodes(self) -> frozenset[str]:
+        return frozenset(n for n in self.lot.spot_nodes if self.free_spots_at(n))
+
+    # --- simulation -------------------------------------------------------------------
+    def step(self) -> float:
+        now = self.api.simulation.getTime()
+        self.traffic.before_step(now, self.target)
+        self.api.simulationStep()
+        self.traffic.after_step(EGO)
+        return self.api.simulation.getTime()
+
+    def settle(self, n_prefilled: int) -> None:
+        """Step until the pre-filled cars are in their stalls, then warm up the traffic."""
+        start = self.api.simulation.getTime()
+        while self.lot.n_spots - self.counter() < n_prefilled:
+            if self.step() - start > SETTLE_LIMIT_S:
+                raise RuntimeError("the pre-filled cars did not all get into their stalls")
+        if not self.traffic.frozen:
+            end = self.api.simulation.getTime() + self.scenario.traffic.warmup_s
+            while self.api.simulation.getTime() < end:
+                self.step()
+
+    def wait_at_gate(self) -> bool:
+        """Hold the ego at the gate while the counter shows a full lot; False if patience ran out."""
+        patience = self.scenario.episode.patience_s
+        start = self.api.simulation.getTime()
+        while self.counter() <= 0:
+            if self.traffic.frozen or self.api.simulation.getTime() - start >= patience:
+                self.out.search_time_s = patience
+                self.out.outcome = "no_spot"
+                return False
+            self.step()
+        return True
+
+    def insert_ego(self, speed: float) -> None:
+        vt = self.api.vehicletype
+        vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+        vt.setMaxSpeed(EGO_TYPE, speed)
+        vt.setSpeedDeviation(EGO_TYPE, 0.0)
+        self.api.route.add("ego_start", ["entrance"])
+        length = self.api.lane.getLength("entrance_0")
+        self.api.vehicle.add(EGO, "ego_start", typeID=EGO_TYPE, departPos=f"{length - 0.1:.2f}",
+                             departSpeed="max")
+        self.api.vehicle.setSpeedFactor(EGO, 1.0)
+        while EGO not in self.api.vehicle.getIDList():
+            self.step()
+
+    def _finish_parked(self, start_time: float, odo0: float) -> None:
+        veh = self.api.vehicle
+        area = veh.getStops(EGO, 1)[0].stoppingPlaceID if veh.getStops(EGO, 1) else self.target_area
+        spot = self.netmap.spot_of_area(area)
+        self.out.parked_spot = spot
+        self.out.parked_node = self.netmap.spot(spot).node
+        self.out.outcome = "parked"
+        self.out.search_time_s = self.api.simulation.getTime() - start_time
+        self.out.drive_m = veh.getDistance(EGO) - odo0
+        x, y = veh.getPosition(EGO)
+        self.out.walk_m = math.dist((x, y), self.door_xy)
+
+    # --- the planner-driven ego -------------------------------------------------------
+    def run_planner(self, make: Callable[[frozenset[str]], Planner], rng: np.random.Generator,
+                    timed_decide) -> Outcome:
+        out = self.out
+        episode = self.scenario.episode
+        if not self.wait_at_gate():
+            return out
+        self.insert_ego(episode.speed_mps or 4.0)
+        veh = self.api.vehicle
+        start_time = self.api.simulation.getTime()
+        odo0 = veh.getDistance(EGO)
+        counter = self.counter()
+        out.free_at_entry = counter
+        out.free_nodes_at_entry = self.free_nodes()
+        planner = make(out.free_nodes_at_entry)
+        knowledge = Knowledge.at_entrance(counter)
+        expected: str | None = None
+        lap_done_at: float | None = None
+        edge = "entrance"
+
+        def decide(knowledge: Knowledge, edge: str) -> tuple[Knowledge, str | None, bool]:
+            """One decision: (knowledge, the next node or None, whether the lap gave out)."""
+            nonlocal lap_done_at
+            for _ in range(2):
+                if self.on_decision is not None:
+                    self.on_decision(self, knowledge)
+                decision = timed_decide(planner, knowledge, rng, out.times)
+                out.cycles += 1
+                out.approximate |= decision.approximate
+                if decision.park:
+                    if self.book(knowledge.here, edge):
+                        return knowledge, None, False
+                    # every free spot here was passed already: go on
+                    knowledge = knowledge.sense_again(0, self.api.simulation.getTime() - start_time)
+                    continue
+                if decision.next is not None:
+                    veh.setRoute(EGO, [edge, *self.netmap.move_edges(knowledge.here, decision.next)])
+                    return knowledge, decision.next, False
+                # the lap is complete without parking
+                if self.traffic.frozen:
+                    return knowledge, None, True
+                if lap_done_at is None:
+                    lap_done_at = self.api.simulation.getTime()
+                out.laps += 1
+                knowledge = knowledge.new_lap()
+            raise RuntimeError(f"no decision possible at {knowledge.here}")
+
+        knowledge, expected, gave_out = decide(knowledge, edge)
+        last_edge = edge
+        while True:
+            if gave_out:
+                out.outcome = "no_spot"
+                out.search_time_s = self.api.simulation.getTime() - start_time + episode.patience_s
+                out.drive_m = veh.getDistance(EGO) - odo0
+                return out
+            now = self.step()
+            if EGO not in self.api.vehicle.getIDList():
+                raise RuntimeError(f"the ego left the network on {last_edge}")
+            if self.target is not None:
+                if veh.isStoppedParking(EGO):
+                    self._finish_parked(start_time, odo0)
+                    return out
+                if self._target_taken():
+                    out.replans += 1
+                    veh.replaceStop(EGO, 0, "")
+                    self.target = self.target_area = None
+                    free = len(self.free_spots_at(knowledge.here))
+                    knowledge = knowledge.sense_again(free, now - start_time).with_counter(
+                        self.counter())
+                    knowledge, expected, gave_out = decide(knowledge, last_edge)
+                    continue
+            elapsed = now - start_time
+            if out.cycles >= episode.max_cycles or elapsed > SEARCH_LIMIT_S:
+                out.outcome = "timeout"
+                out.search_time_s = elapsed
+                out.drive_m = veh.getDistance(EGO) - odo0
+                return out
+            if lap_done_at is not None and now - lap_done_at > episode.patience_s:
+                out.outcome = "no_spot"
+                out.search_time_s = elapsed
+                out.drive_m = veh.getDistance(EGO) - odo0
+                return out
+            edge = veh.getRoadID(EGO)
+            if edge == last_edge or edge.startswith(":"):
+                continue
+            last_edge = edge
+            node = self.netmap.node_of_edge(edge)
+            if node is None:
+                continue
+            if node != expected:
+                raise RuntimeError(f"the ego arrived at {node}, expected {expected}")
+            out.path.append(node)
+            knowledge = knowledge.arrive(node, len(self.free_spots_at(node)), self.counter(),
+                                         elapsed)
+            knowledge, expected, gave_out = decide(knowledge, edge)
+
+    def book(self, node: str, edge: str) -> bool:
+        """Book a stop at a free spot of ``node`` beside ``edge``; False if none can be reached."""
+        heading = edge.rsplit(".", 1)[1]
+        for spot in self.free_spots_at(node):
+            area = f"{spot}.{heading}"
+            try:
+                self.api.vehicle.setParkingAreaStop(EGO, area, duration=PARK_DURATION_S)
+            except self.errors:
+                continue
+            self.target, self.target_area = spot, area
+            self.traffic.ego_booked(spot)
+            if self.on_booked is not None:
+                self.on_booked(self, spot)
+            return True
+        return False
+
+    def _target_taken(self) -> bool:
+        pa = self.api.parkingarea
+        return any(pa.getVehicleCount(a) > 0 for a in self.netmap.areas_of_spot(self.target))
+
+    # --- SUMO's own search ------------------------------------------------------------
+    def run_reroute(self) -> Outcome:
+        """The ego heads for the area nearest the gate; SUMO's rerouter does the rest."""
+        out = self.out
+        episode = self.scenario.episode
+        if not self.wait_at_gate():
+            return out
+        sim = self.api.simulation
+        best = None
+        for area in self.netmap.all_areas:
+            edge = self.netmap.lane_of_area(area).rsplit("_", 1)[0]
+            route = sim.findRoute("entrance", edge)
+            if route.edges and (best is None or route.length < best[0] - 1e-9):
+                best = (route.length, area, tuple(route.edges))
+        _, area, edges = best
+        self.insert_ego(episode.speed_mps or 4.0)
+        veh = self.api.vehicle
+        veh.setRoute(EGO, list(edges))
+        veh.setParkingAreaStop(EGO, area, duration=PARK_DURATION_S)
+        self.target_area = area
+        start_time = sim.getTime()
+        odo0 = veh.getDistance(EGO)
+        out.free_at_entry = self.counter()
+        out.free_nodes_at_entry = self.free_nodes()
+        last_edge = "entrance"
+        reroutes = 0
+        while True:
+            now = self.step()
+            if veh.isStoppedParking(EGO):
+                out.replans = reroutes
+                self._finish_parked(start_time, odo0)
+                return out
+            reroutes = max(reroutes, int(veh.getParameter(EGO, "parking.rerouteCount") or 0))
+            if now - start_time > min(SEARCH_LIMIT_S, episode.patience_s * 30):
+                out.outcome, out.replans = "timeout", reroutes
+                out.search_time_s = now - start_time
+                out.drive_m = veh.getDistance(EGO) - odo0
+                return out
+            edge = veh.getRoadID(EGO)
+            if edge == last_edge or edge.startswith(":"):
+                continue
+            last_edge = edge
+            node = self.netmap.node_of_edge(edge)
+            if node is not None:
+                out.path.append(node)
+                out.cycles += 1

@@ -1,0 +1,313 @@
+"""Background traffic in the SUMO lot (SPEC section 6).
+
+The lot is pre-filled to the episode's occupancy (the spots :func:`draw_free_spots` leaves
+taken, parked with ``departPos="stop"``), then cars arrive (Poisson), each *claims* a free spot
+(uniformly, or weighted ``exp(-walk / door_scale_m)`` toward the door), parks for a time drawn
+from the declared distribution and leaves by the gate. A claim is exclusive among background
+cars, so no two of them head for one spot; when a spot is taken under a car's nose (the ego got
+there first) the car re-claims another one, or leaves when none is left, instead of waiting in
+the aisle. ``arrivals_per_hour = 0`` freezes the lot: the pre-filled cars never leave.
+
+Every random draw comes from ``stream(seed, TRAFFIC_STREAM)``: arrival times and parking times
+from one child generator, spot choices from another, so the arrival schedule is the same for
+every strategy run with the same seed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from parksim.occupancy import TRAFFIC_STREAM, stream
+from parksim.scenario import TrafficSettings
+from parksim.sumo.netgen import NetMap
+
+FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
+BG_TYPE = "bg"
+SHADOW_TYPE = "shadow"
+
+
+class SumoApiError(Exception):
+    """Stands for the errors a SUMO call may raise (set from the running API's module)."""
+
+
+def sumo_errors(api) -> tuple[type[BaseException], ...]:
+    """The exceptions a stop call may raise: TraCIException and FatalTraCIError (SUMO_NOTES 7.6)."""
+    import traci.exceptions as tex
+
+    errors: list[type[BaseException]] = [tex.TraCIException, tex.FatalTraCIError]
+    for name in ("TraCIException", "FatalTraCIError"):
+        if hasattr(api, name):
+            errors.append(getattr(api, name))
+    return tuple(errors)
+
+
+@dataclass
+class Traffic:
+    """Owns every background car; ``ego`` is told about through :meth:`ego_parked`."""
+
+    api: object  # libsumo or traci
+    netmap: NetMap
+    settings: TrafficSettings
+    seed: int
+    door_xy: tuple[float, float]
+    mirror_twins: bool = False  # park a shadow in a held spot's other area (sumo-reroute)
+    claims: dict[str, str] = field(default_factory=dict)  # spot -> background car
+    holding: dict[str, str] = field(default_factory=dict)  # background car -> spot
+    parked_in: dict[str, str] = field(default_factory=dict)  # parked car -> area
+    shadows: dict[str, str] = field(default_factory=dict)  # spot -> shadow vehicle
+    arrivals: int = 0
+    turned_away: int = 0
+    reclaims: int = 0
+
+    def __post_init__(self) -> None:
+        root = stream(self.seed, TRAFFIC_STREAM)
+        self._clock = np.random.default_rng(root.integers(2**63))
+        self._choice = np.random.default_rng(root.integers(2**63))
+        self._errors = sumo_errors(self.api)
+        self._routes: dict[tuple[str, str], tuple[str, ...]] = {}
+        self._route_ids: dict[tuple[str, ...], str] = {}
+        self._count = 0
+        self._next_arrival = math.inf
+        lot = self.netmap.lot
+        self._spot_ids = [s.id for s in lot.spots]
+        self._all_areas = {s: self.netmap.areas_of_spot(s) for s in self._spot_ids}
+        if self.settings.spot_choice == "door":
+            walk = np.array([math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids])
+            self._weights = np.exp(-walk / max(self.settings.door_scale_m, 1e-9))
+        else:
+            self._weights = np.ones(len(self._spot_ids))
+
+    # --- set-up -----------------------------------------------------------------------
+    @property
+    def frozen(self) -> bool:
+        return self.settings.arrivals_per_hour <= 0
+
+    def define_types(self, speed: float) -> None:
+        vt = self.api.vehicletype
+        vt.copy("DEFAULT_VEHTYPE", BG_TYPE)
+        vt.setMaxSpeed(BG_TYPE, speed)
+        vt.setSpeedDeviation(BG_TYPE, 0.0)
+        if self.mirror_twins:
+            vt.copy("DEFAULT_VEHTYPE", SHADOW_TYPE)
+            vt.setLength(SHADOW_TYPE, 1.0)
+            vt.setMinGap(SHADOW_TYPE, 0.0)
+
+    def stay(self) -> float:
+        s = self.settings
+        if self.frozen:
+            return FROZEN_STAY_S
+        if s.stay_distribution == "fixed":
+            return s.stay_mean_s
+        if s.stay_distribution == "lognormal":
+            mu = math.log(max(s.stay_mean_s, 1e-9)) - s.stay_sigma**2 / 2
+            return float(self._clock.lognormal(mu, s.stay_sigma))
+        return float(self._clock.exponential(s.stay_mean_s))
+
+    def prefill(self, taken_spots: list[str]) -> None:
+        """Park a car in each taken spot (inserted directly in its stall)."""
+        for spot in taken_spots:
+            area = self._all_areas[spot][0]
+            remaining = self.stay()
+            if not self.frozen and self.settings.stay_distribution != "exponential":
+                remaining *= float(self._clock.uniform())  # part of a stay is already over
+            vid = self._new_id("p")
+            edge = self._edge_of(area)
+            self.api.vehicle.add(vid, self._route_id(self._path(edge, "leave")), typeID=BG_TYPE,
+                                 departPos="stop")
+            self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
+            self.claims[spot] = vid
+            self.holding[vid] = spot
+        self._schedule_next(0.0)
+
+    # --- each step --------------------------------------------------------------------
+    def before_step(self, now: float, ego_target: str | None) -> None:
+        """Insert the arrivals due by the end of the coming step."""
+        while self._next_arrival <= now:
+            self._arrive(ego_target)
+            self._schedule_next(self._next_arrival)
+
+    def after_step(self, ego: str) -> None:
+        """Follow parking starts and ends; a car that lands on a taken spot moves on."""
+        sim = self.api.simulation
+        for vid in sim.getParkingEndingVehiclesIDList():
+            area = self.parked_in.pop(vid, None)
+            if vid == ego or vid not in self.holding:
+                continue
+            spot = self.holding.pop(vid)
+            if self.claims.get(spot) == vid:
+                del self.claims[spot]
+            self._drop_shadow(spot)
+            del area
+        for vid in sim.getParkingStartingVehiclesIDList():
+            if vid.startswith("s"):
+                continue
+            area = self._stopped_area(vid)
+            if area is None:
+                continue
+            spot = self.netmap.spot_of_area(area)
+            others = [v for v, a in self.parked_in.items() if self.netmap.spot_of_area(a) == spot]
+            self.parked_in[vid] = area
+            if vid == ego:
+                holder = self.claims.get(spot)
+                if holder is not None and holder != ego and holder not in others:
+                    self._reclaim(holder, ego_target=spot)
+                continue
+            if others:  # the ego parked there in the same step: move on
+                self.parked_in.pop(vid)
+                self.api.vehicle.resume(vid)
+                self._reclaim(vid, ego_target=spot)
+                continue
+            if self.mirror_twins:
+                self._add_shadow(spot, area)
+
+    def ego_booked(self, spot: str) -> None:
+        """Nothing to do: whoever gets to a spot first takes it (claims bind background cars)."""
+
+    # --- queries ----------------------------------------------------------------------
+    def spot_taken(self, spot: str) -> bool:
+        pa = self.api.parkingarea
+        return any(pa.getVehicleCount(a) > 0 for a in self._all_areas[spot])
+
+    # --- internals --------------------------------------------------------------------
+    def _new_id(self, prefix: str) -> str:
+        self._count += 1
+        return f"{prefix}{self._count}"
+
+    def _schedule_next(self, after: float) -> None:
+        rate = self.settings.arrivals_per_hour
+        if rate <= 0:
+            self._next_arrival = math.inf
+            return
+        self._next_arrival = after + float(self._clock.exponential(3600.0 / rate))
+
+    def _edge_of(self, area: str) -> str:
+        return self.netmap.lane_of_area(area).rsplit("_", 1)[0]
+
+    def _path(self, a: str, b: str) -> tuple[str, ...]:
+        key = (a, b)
+        if key not in self._routes:
+            edges = tuple(self.api.simulation.findRoute(a, b).edges)
+            if not edges:
+                raise RuntimeError(f"no route from {a} to {b} in the SUMO lot")
+            self._routes[key] = edges
+        return self._routes[key]
+
+    def _route_id(self, edges: tuple[str, ...]) -> str:
+        if edges not in self._route_ids:
+            rid = f"route{len(self._route_ids)}"
+            self.api.route.add(rid, list(edges))
+            self._route_ids[edges] = rid
+        return self._route_ids[edges]
+
+    def _candidates(self, exclude: str | None) -> list[int]:
+        return [
+            i for i, s in enumerate(self._spot_ids)
+            if s not in self.claims and s != exclude and not self.spot_taken(s)
+        ]
+
+    def _pick(self, exclude: str | None) -> str | None:
+        free = self._candidates(exclude)
+        if not free:
+            return None
+        w = self._weights[free]
+        i = free[int(self._choice.choice(len(free), p=w / w.sum()))]
+        return self._spot_ids[i]
+
+    def _nearest_area(self, origin: str, spot: str) -> tuple[str, tuple[str, ...]]:
+        """The spot's area reached by the shorter route from ``origin``, with that route."""
+        best = None
+        for area in self._all_areas[spot]:
+            path = self._path(origin, self._edge_of(area))
+            if best is None or len(path) < len(best[1]):
+                best = (area, path)
+        return best  # type: ignore[return-value]
+
+    def _arrive(self, ego_target: str | None) -> None:
+        self.arrivals += 1
+        spot = self._pick(ego_target)
+        if spot is None:
+            self.turned_away += 1
+            return
+        area, path = self._nearest_area("entrance", spot)
+        route = path + self._path(path[-1], "leave")[1:]
+        vid = self._new_id("a")
+        self.api.vehicle.add(vid, self._route_id(route), typeID=BG_TYPE)
+        self.api.vehicle.setParkingAreaStop(vid, area, duration=self.stay())
+        self.claims[spot] = vid
+        self.holding[vid] = spot
+
+    def _reclaim(self, vid: str, ego_target: str | None) -> None:
+        """``vid`` lost its spot: head for another one, or leave."""
+        self.reclaims += 1
+        old = self.holding.pop(vid, None)
+        if old is not None and self.claims.get(old) == vid:
+            del self.claims[old]
+        spot = self._pick(ego_target)
+        veh = self.api.vehicle
+        try:
+            edge = veh.getRoadID(vid)
+            on_net = bool(edge) and veh.getRouteIndex(vid) >= 0
+        except self._errors:
+            on_net = False
+        if not on_net:
+            self._remove(vid)
+            if spot is not None:  # insert it again with the new target
+                area, path = self._nearest_area("entrance", spot)
+                route = path + self._path(path[-1], "leave")[1:]
+                veh.add(vid, self._route_id(route), typeID=BG_TYPE)
+                veh.setParkingAreaStop(vid, area, duration=self.stay())
+                self.claims[spot] = vid
+                self.holding[vid] = spot
+            return
+        try:
+            if spot is None:
+                if veh.getStops(vid):
+                    veh.replaceStop(vid, 0, "")
+                veh.changeTarget(vid, "leave")
+                return
+            area = self._all_areas[spot][0]
+            best = None
+            for candidate in self._all_areas[spot]:
+                try:
+                    veh.rerouteParkingArea(vid, candidate)
+                    best = candidate
+                    break
+                except self._errors:
+                    continue
+            if best is None:
+                raise RuntimeError(f"{vid} cannot reach {area}")
+            self.claims[spot] = vid
+            self.holding[vid] = spot
+        except (RuntimeError, *self._errors):
+            self._remove(vid)
+
+    def _remove(self, vid: str) -> None:
+        try:
+            self.api.vehicle.remove(vid)
+        except self._errors:
+            pass
+
+    def _stopped_area(self, vid: str) -> str | None:
+        try:
+            stops = self.api.vehicle.getStops(vid, 1)
+        except self._errors:
+            return None
+        return stops[0].stoppingPlaceID if stops else None
+
+    def _add_shadow(self, spot: str, area: str) -> None:
+        """Fill the spot's other area with a placeholder, so SUMO's own search sees it taken."""
+        twin = next(a for a in self._all_areas[spot] if a != area)
+        sid = self._new_id("s")
+        edge = self._edge_of(twin)
+        self.api.vehicle.add(sid, self._route_id(self._path(edge, "leave")), typeID=SHADOW_TYPE,
+                             departPos="stop")
+        self.api.vehicle.setParkingAreaStop(sid, twin, duration=FROZEN_STAY_S)
+        self.shadows[spot] = sid
+
+    def _drop_shadow(self, spot: str) -> None:
+        sid = self.shadows.pop(spot, None)
+        if sid is not None:
+            self._remove(sid)
