@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from parksim.cli import BadInput
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE
 from parksim.planners import Planner
@@ -36,8 +37,8 @@ SETTLE_LIMIT_S = 60.0  # at most this long to get the pre-filled cars into their
 SEARCH_LIMIT_S = 3600.0  # simulated search time before an episode ends as timeout
 
 
-class SumoUnavailable(RuntimeError):
-    """SUMO cannot be started as asked (e.g. the GUI without a display)."""
+class SumoUnavailable(BadInput):
+    """SUMO cannot be started as asked (e.g. the GUI without a display): bad input to the CLI."""
 
 
 def step_length(scenario: Scenario, netmap: NetMap) -> float:
@@ -141,6 +142,8 @@ class EgoRun:
         """The lot's free-spot counter: spots less SUMO's parking occupancy."""
         pa = self.api.parkingarea
         occupied = sum(pa.getVehicleCount(a) for a in self.netmap.all_areas)
+        if self.traffic.mirror_twins:  # shadows fill the other area of a held spot
+            occupied = sum(self.traffic.spot_taken(s.id) for s in self.lot.spots)
         return self.lot.n_spots - occupied
 
     def free_spots_at(self, node: str) -> list[str]:

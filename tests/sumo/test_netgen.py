@@ -1,0 +1,142 @@
+"""The generated SUMO networks: current, loadable, spots beside their nodes, no U-turns."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+import sumolib
+
+from parksim.lot import ENTRANCE
+from parksim.sumo.controller import open_sumo, step_length
+from parksim.sumo.netgen import NETS_DIR, SCENARIOS_DIR, NetFiles, NetMap, build_all
+
+pytestmark = pytest.mark.sumo
+
+SCENARIO_NAMES = sorted(p.stem for p in SCENARIOS_DIR.glob("*.toml"))
+
+
+def committed(name: str) -> NetFiles:
+    return NetFiles(NETS_DIR / name, name)
+
+
+def test_committed_nets_are_current(tmp_path: Path):
+    built = build_all(SCENARIOS_DIR, tmp_path)
+    assert sorted(f.name for f in built) == sorted(p.name for p in NETS_DIR.iterdir() if p.is_dir())
+    for files in built:
+        for fresh in files.all():
+            old = NETS_DIR / files.name / fresh.name
+            assert old.is_file(), f"{old} is missing: run parksim build-nets"
+            assert old.read_bytes() == fresh.read_bytes(), f"{old} is stale: run parksim build-nets"
+
+
+def test_build_is_reproducible(tmp_path: Path, scenario):
+    from parksim.sumo.netgen import build_net
+
+    lot = scenario("paper_iva").lot()
+    a = build_net(lot, tmp_path / "a", "x")
+    b = build_net(lot, tmp_path / "b", "x")
+    for fa, fb in zip(a.all(), b.all(), strict=True):
+        assert fa.read_bytes() == fb.read_bytes()
+
+
+@pytest.mark.parametrize("name", SCENARIO_NAMES)
+def test_net_matches_the_lot(name: str, scenario):
+    """Every graph node has its edges, every spot two areas beside its node, on the right side."""
+    sc = scenario(name)
+    lot = sc.lot()
+    netmap = NetMap(lot)
+    files = committed(name)
+    net = sumolib.net.readNet(str(files.net))
+    sx, sy = netmap.scale
+    areas = {a.id: a for a in sumolib.xml.parse(str(files.additional), "parkingArea")}
+    assert set(areas) == set(netmap.all_areas)
+    assert len(areas) == 2 * lot.n_spots
+    for spot in lot.spots:
+        node = lot.nodes[spot.node]
+        for heading in ("e", "w"):
+            area = areas[f"{spot.id}.{heading}"]
+            lane = net.getLane(area.lane)
+            assert lane.getEdge().getID() == f"{spot.node}.{heading}"
+            (space,) = area.space
+            x, y = float(space.x), float(space.y)
+            # beside the node, in lot coordinates (SUMO y points up, row 1 north)
+            assert x / sx == pytest.approx(node.x, abs=1e-6)
+            aisle_y = -node.y * sy
+            assert (y > aisle_y) == (spot.side == "u")
+            assert abs(y - aisle_y) == pytest.approx(3.2 + 2.5, abs=0.01)
+            # the area's lane runs past the stall, on the side the area declares
+            xs = [p[0] for p in lane.getShape()]
+            assert min(xs) - 1e-6 <= x <= max(xs) + 1e-6
+            lane_y = lane.getShape()[0][1]
+            left_of_lane = (y > lane_y) == (heading == "e")
+            assert (area.lefthand == "true") == left_of_lane
+    # every edge long enough that the ego cannot skip one between two steps
+    dt = step_length(sc, netmap)
+    speed = sc.episode.speed_mps
+    short = [e.getID() for e in net.getEdges() if e.getLength() < 2 * speed * dt - 1e-6]
+    assert not short
+
+
+@pytest.mark.parametrize("name", SCENARIO_NAMES)
+def test_moves_are_exactly_the_planners(name: str, scenario):
+    """SUMO connects a node's arrival edge to exactly the admissible next nodes (no U-turn)."""
+    lot = scenario(name).lot()
+    netmap = NetMap(lot)
+    net = sumolib.net.readNet(str(committed(name).net))
+    arrivals = {(ENTRANCE, lot.entrance_corner)}
+    arrivals |= {(a, b) for a in lot.nodes for b in lot.neighbors[a] if b != ENTRANCE}
+    for prev, here in arrivals:
+        edge = net.getEdge(netmap.arrival_edge(prev, here))
+        reached = set()
+        for out in edge.getOutgoing():
+            node = netmap.node_of_edge(out.getID())
+            if node is None and out.getID() not in ("exit",):  # a transit edge into an aisle
+                (after,) = out.getOutgoing()
+                node = netmap.node_of_edge(after.getID())
+            if node is not None:
+                reached.add(node)
+        assert reached == set(lot.next_nodes(prev, here)), (prev, here)
+        assert edge.getFromNode().getID() not in {
+            o.getToNode().getID() for o in edge.getOutgoing()
+        }, f"U-turn out of {edge.getID()}"
+
+
+def test_sumo_refuses_a_u_turn(scenario):
+    sc = scenario("paper_ivb")
+    files = committed("paper_ivb")
+    import libsumo
+
+    with open_sumo(files, 0.25, 0) as api:
+        api.route.add("r", ["entrance", "r3c7.w", "r3c7-r3c6", "r3c6.w"])
+        api.vehicle.add("v", "r")
+        api.simulationStep()
+        with pytest.raises(libsumo.TraCIException):
+            api.vehicle.setRoute("v", ["entrance", "r3c7.w", "r3c7-r3c6", "r3c6.w", "r3c6.e"])
+        # SUMO's own router goes round the lot rather than turning in the aisle
+        route = api.simulation.findRoute("r3c6.w", "r3c6.e")
+        assert route.length > 2 * sc.layout.row_gap
+
+
+def test_parked_car_sits_in_its_stall(scenario):
+    """A car parked in each area of a node stands at the stall centre (both sides, headings)."""
+    netmap = NetMap(scenario("paper_ivc").lot())
+    with open_sumo(committed("paper_ivc"), 0.25, 0) as api:
+        spots = ["r3c10u", "r3c10d"]
+        for i, spot in enumerate(spots):
+            for heading in ("e", "w"):
+                vid = f"v{spot}{heading}"
+                edge = f"{spot[:-1]}.{heading}"
+                api.route.add(f"r{vid}", [edge])
+                api.vehicle.add(vid, f"r{vid}", departPos="stop")
+                area = f"{spot}.{heading}" if heading == "e" else f"{spots[1 - i]}.w"
+                api.vehicle.setParkingAreaStop(vid, area, duration=1000)
+        for _ in range(20):
+            api.simulationStep()
+        for vid in api.vehicle.getIDList():
+            area = api.vehicle.getStops(vid, 1)[0].stoppingPlaceID
+            assert api.vehicle.isStoppedParking(vid)
+            x, y = api.vehicle.getPosition(vid)
+            cx, cy = netmap.spot_xy(netmap.spot_of_area(area))
+            assert math.dist((x, y), (cx, cy)) < 0.01
