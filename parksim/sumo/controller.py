@@ -72,7 +72,7 @@ def open_sumo(
         "-n", str(files.net), "-a", additional,
         "--step-length", f"{dt:g}", "--seed", str(int(seed) % 2**31),
         "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
-        "--time-to-teleport", "-1",
+        "--time-to-teleport", "-1", "--collision.action", "warn",
     ]
     if gui:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -161,10 +161,10 @@ class EgoRun:
         self.traffic.after_step(EGO)
         return self.api.simulation.getTime()
 
-    def settle(self, n_prefilled: int) -> None:
+    def settle(self) -> None:
         """Step until the pre-filled cars are in their stalls, then warm up the traffic."""
         start = self.api.simulation.getTime()
-        while self.lot.n_spots - self.counter() < n_prefilled:
+        while self.traffic.unsettled:
             if self.step() - start > SETTLE_LIMIT_S:
                 raise RuntimeError("the pre-filled cars did not all get into their stalls")
         if not self.traffic.frozen:
@@ -190,9 +190,7 @@ class EgoRun:
         vt.setMaxSpeed(EGO_TYPE, speed)
         vt.setSpeedDeviation(EGO_TYPE, 0.0)
         self.api.route.add("ego_start", ["entrance"])
-        length = self.api.lane.getLength("entrance_0")
-        self.api.vehicle.add(EGO, "ego_start", typeID=EGO_TYPE, departPos=f"{length - 0.1:.2f}",
-                             departSpeed="max")
+        self.api.vehicle.add(EGO, "ego_start", typeID=EGO_TYPE, departSpeed="max")
         self.api.vehicle.setSpeedFactor(EGO, 1.0)
         while EGO not in self.api.vehicle.getIDList():
             self.step()
@@ -298,6 +296,9 @@ class EgoRun:
             node = self.netmap.node_of_edge(edge)
             if node is None:
                 continue
+            if len(out.path) == 1:  # through the gate: the search starts
+                start_time, odo0 = now, veh.getDistance(EGO)
+                elapsed = 0.0
             if node != expected:
                 raise RuntimeError(f"the ego arrived at {node}, expected {expected}")
             out.path.append(node)
@@ -351,6 +352,7 @@ class EgoRun:
         out.free_nodes_at_entry = self.free_nodes()
         last_edge = "entrance"
         reroutes = 0
+        gate = self.netmap.arrival_edge(ENTRANCE, self.lot.entrance_corner)
         while True:
             now = self.step()
             if veh.isStoppedParking(EGO):
@@ -367,6 +369,8 @@ class EgoRun:
             if edge == last_edge or edge.startswith(":"):
                 continue
             last_edge = edge
+            if edge == gate:  # through the gate: the search starts
+                start_time, odo0 = now, veh.getDistance(EGO)
             node = self.netmap.node_of_edge(edge)
             if node is not None:
                 out.path.append(node)

@@ -74,7 +74,7 @@ def run_sumo_episode(
         bg.define_types(speed)
         bg.prefill(taken)
         run = EgoRun(api, netmap, scenario, bg, door, on_decision=on_decision, on_booked=on_booked)
-        run.settle(len(taken))
+        run.settle()
         try:
             if strategy == REROUTE:
                 out = run.run_reroute()

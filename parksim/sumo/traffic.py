@@ -58,6 +58,7 @@ class Traffic:
     holding: dict[str, str] = field(default_factory=dict)  # background car -> spot
     parked_in: dict[str, str] = field(default_factory=dict)  # parked car -> area
     shadows: dict[str, str] = field(default_factory=dict)  # spot -> shadow vehicle
+    unsettled: set[str] = field(default_factory=set)  # pre-filled cars not yet in their stalls
     arrivals: int = 0
     turned_away: int = 0
     reclaims: int = 0
@@ -120,6 +121,7 @@ class Traffic:
             self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
             self.claims[spot] = vid
             self.holding[vid] = spot
+            self.unsettled.add(vid)
         self._schedule_next(0.0)
 
     # --- each step --------------------------------------------------------------------
@@ -133,17 +135,17 @@ class Traffic:
         """Follow parking starts and ends; a car that lands on a taken spot moves on."""
         sim = self.api.simulation
         for vid in sim.getParkingEndingVehiclesIDList():
-            area = self.parked_in.pop(vid, None)
+            self.parked_in.pop(vid, None)
             if vid == ego or vid not in self.holding:
                 continue
             spot = self.holding.pop(vid)
             if self.claims.get(spot) == vid:
                 del self.claims[spot]
             self._drop_shadow(spot)
-            del area
         for vid in sim.getParkingStartingVehiclesIDList():
             if vid.startswith("s"):
                 continue
+            self.unsettled.discard(vid)
             area = self._stopped_area(vid)
             if area is None:
                 continue
