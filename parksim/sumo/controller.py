@@ -230,7 +230,7 @@ class EgoRun:
         def decide(knowledge: Knowledge, edge: str) -> tuple[Knowledge, str | None, bool]:
             """One decision: (knowledge, the next node or None, whether the lap gave out)."""
             nonlocal lap_done_at
-            for _ in range(2):
+            for _ in range(3):
                 if self.on_decision is not None:
                     self.on_decision(self, knowledge)
                 decision = timed_decide(planner, knowledge, rng, out.times)
@@ -239,8 +239,13 @@ class EgoRun:
                 if decision.park:
                     if self.book(knowledge.here, edge):
                         return knowledge, None, False
-                    # every free spot here was passed already: go on
-                    knowledge = knowledge.sense_again(0, self.api.simulation.getTime() - start_time)
+                    if not self.free_spots_at(knowledge.here) and hasattr(planner, "free_nodes"):
+                        # the oracle's truth (taken at entry) is out of date here: it sees so
+                        planner.free_nodes = frozenset(planner.free_nodes) - {knowledge.here}
+                        out.replans += 1
+                    knowledge = knowledge.sense_again(
+                        len(self.free_spots_at(knowledge.here)),
+                        self.api.simulation.getTime() - start_time)
                     continue
                 if decision.next is not None:
                     veh.setRoute(EGO, [edge, *self.netmap.move_edges(knowledge.here, decision.next)])
@@ -252,6 +257,8 @@ class EgoRun:
                     lap_done_at = self.api.simulation.getTime()
                 out.laps += 1
                 knowledge = knowledge.new_lap()
+                if hasattr(planner, "free_nodes"):  # the oracle looks again, as at the entry
+                    planner.free_nodes = self.free_nodes()
             raise RuntimeError(f"no decision possible at {knowledge.here}")
 
         knowledge, expected, gave_out = decide(knowledge, edge)

@@ -1,0 +1,79 @@
+"""Wall time of one SUMO episode on the 180-spot lot (paper IV-C) with background traffic.
+
+For each strategy: the median and the maximum wall time of a whole episode (SUMO start, pre-fill,
+warm-up, the search, close) over the seeds, and the share of it spent in the planner. Writes
+``results/bench/episode.csv`` and prints the table.
+
+    python bench/episode.py [--seeds 20] [--scenario scenarios/paper_ivc.toml]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import pandas as pd  # noqa: E402
+
+from parksim.scenario import load_scenario  # noqa: E402
+from parksim.sumo.episode import run_sumo_episode  # noqa: E402
+
+CASES = [  # (strategy, solver): the paper's sampled guarded, the exact solvers, heuristics, SUMO
+    ("guarded", "sampled"),
+    ("guarded", "exact"),
+    ("secure", "exact"),
+    ("prudent", None),
+    ("meek", None),
+    ("oracle", None),
+    ("sumo-reroute", None),
+]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default=str(ROOT / "scenarios" / "paper_ivc.toml"))
+    parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--out", default=str(ROOT / "results" / "bench" / "episode.csv"))
+    args = parser.parse_args(argv)
+    scenario = load_scenario(args.scenario)
+    if scenario.traffic.arrivals_per_hour <= 0:
+        raise SystemExit(f"{args.scenario} has no background traffic (traffic.arrivals_per_hour)")
+    run_sumo_episode(scenario, "meek", 0)  # warm up: imports, net cache, first SUMO start
+    rows = []
+    for strategy, solver in CASES:
+        walls, planner, outcomes = [], [], []
+        for seed in range(args.seeds):
+            start = time.perf_counter()
+            record = run_sumo_episode(scenario, strategy, seed, solver)
+            walls.append(time.perf_counter() - start)
+            planner.append(record.planner_ms_mean * record.cycles / 1000.0)
+            outcomes.append(record.outcome)
+        rows.append(dict(
+            scenario=scenario.name,
+            strategy=strategy,
+            solver=solver or "",
+            episodes=args.seeds,
+            parked=sum(o == "parked" for o in outcomes),
+            wall_median_s=round(statistics.median(walls), 4),
+            wall_max_s=round(max(walls), 4),
+            planner_share=round(sum(planner) / sum(walls), 4),
+            sumo_median_s=round(statistics.median(w - p for w, p in zip(walls, planner,
+                                                                          strict=True)), 4),
+        ))
+    table = pd.DataFrame(rows)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    table.to_csv(args.out, index=False)
+    print(f"{scenario.name}: {scenario.lot().n_spots} spots, "
+          f"{scenario.traffic.arrivals_per_hour:g} arrivals/h, {args.seeds} seeds per row")
+    print(table.drop(columns=["scenario"]).to_string(index=False))
+    print(f"written to {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
