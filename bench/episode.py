@@ -53,23 +53,28 @@ def main(argv: list[str] | None = None) -> int:
             walls.append(time.perf_counter() - start)
             planner.append(record.planner_ms_mean * record.cycles / 1000.0)
             outcomes.append(record.outcome)
-        rows.append(dict(
-            scenario=scenario.name,
-            strategy=strategy,
-            solver=solver or "",
-            episodes=args.seeds,
-            parked=sum(o == "parked" for o in outcomes),
-            wall_median_s=round(statistics.median(walls), 4),
-            wall_max_s=round(max(walls), 4),
-            planner_share=round(sum(planner) / sum(walls), 4),
-            sumo_median_s=round(statistics.median(w - p for w, p in zip(walls, planner,
-                                                                          strict=True)), 4),
-        ))
+        rows.append(
+            dict(
+                scenario=scenario.name,
+                strategy=strategy,
+                solver=solver or "",
+                episodes=args.seeds,
+                parked=sum(o == "parked" for o in outcomes),
+                wall_median_s=round(statistics.median(walls), 4),
+                wall_max_s=round(max(walls), 4),
+                planner_share=round(sum(planner) / sum(walls), 4),
+                sumo_median_s=round(
+                    statistics.median(w - p for w, p in zip(walls, planner, strict=True)), 4
+                ),
+            )
+        )
     table = pd.DataFrame(rows)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(args.out, index=False)
-    print(f"{scenario.name}: {scenario.lot().n_spots} spots, "
-          f"{scenario.traffic.arrivals_per_hour:g} arrivals/h, {args.seeds} seeds per row")
+    print(
+        f"{scenario.name}: {scenario.lot().n_spots} spots, "
+        f"{scenario.traffic.arrivals_per_hour:g} arrivals/h, {args.seeds} seeds per row"
+    )
     print(table.drop(columns=["scenario"]).to_string(index=False))
     print(f"written to {args.out}")
     return 0

@@ -158,4 +158,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Run the imported module's main, not this __main__ copy: errors raised as
+    # parksim.cli.BadInput elsewhere (e.g. by the SUMO backend) must match the class caught here.
+    from parksim.cli import main as _main
+
+    sys.exit(_main())

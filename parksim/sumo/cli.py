@@ -19,8 +19,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     from parksim.sumo.netgen import NETS_DIR, SCENARIOS_DIR
 
     build = sub.add_parser("build-nets", help="regenerate the SUMO nets of every scenario")
-    build.add_argument("--scenarios", type=Path, default=SCENARIOS_DIR,
-                       help=f"folder of scenario files (default {SCENARIOS_DIR.name}/)")
-    build.add_argument("--out", type=Path, default=NETS_DIR,
-                       help=f"output folder, one subfolder per scenario (default {NETS_DIR.name}/)")
+    build.add_argument(
+        "--scenarios",
+        type=Path,
+        default=SCENARIOS_DIR,
+        help=f"folder of scenario files (default {SCENARIOS_DIR.name}/)",
+    )
+    build.add_argument(
+        "--out",
+        type=Path,
+        default=NETS_DIR,
+        help=f"output folder, one subfolder per scenario (default {NETS_DIR.name}/)",
+    )
     build.set_defaults(func=cmd_build_nets)

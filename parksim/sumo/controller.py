@@ -64,15 +64,35 @@ def sumo_version() -> str:
 
 @contextmanager
 def open_sumo(
-    files: NetFiles, dt: float, seed: int, gui: bool = False, rerouter: bool = False
+    files: NetFiles,
+    dt: float,
+    seed: int,
+    gui: bool = False,
+    rerouter: bool = False,
+    use_traci: bool = False,
 ) -> Iterator[object]:
-    """Start SUMO on a generated net; yields the API module (libsumo, or traci for the GUI)."""
+    """Start SUMO on a generated net; yields the API module: libsumo, or traci (over a socket)
+    for sumo-gui or when ``use_traci`` asks for it; the rest of the code does not care which."""
     additional = str(files.additional) + (f",{files.rerouter}" if rerouter else "")
     args = [
-        "-n", str(files.net), "-a", additional,
-        "--step-length", f"{dt:g}", "--seed", str(int(seed) % 2**31),
-        "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
-        "--time-to-teleport", "-1", "--collision.action", "warn",
+        "-n",
+        str(files.net),
+        "-a",
+        additional,
+        "--step-length",
+        f"{dt:g}",
+        "--seed",
+        str(int(seed) % 2**31),
+        "--no-step-log",
+        "true",
+        "--no-warnings",
+        "true",
+        "--duration-log.disable",
+        "true",
+        "--time-to-teleport",
+        "-1",
+        "--collision.action",
+        "warn",
     ]
     if gui:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -82,8 +102,23 @@ def open_sumo(
         import sumolib
         import traci as api
 
-        api.start([sumolib.checkBinary("sumo-gui"), *args, "--start", "true",
-                   "--quit-on-end", "true", "--delay", "50"])
+        api.start(
+            [
+                sumolib.checkBinary("sumo-gui"),
+                *args,
+                "--start",
+                "true",
+                "--quit-on-end",
+                "true",
+                "--delay",
+                "50",
+            ]
+        )
+    elif use_traci:
+        import sumolib
+        import traci as api
+
+        api.start([sumolib.checkBinary("sumo"), *args])
     else:
         import libsumo as api
 
@@ -147,8 +182,11 @@ class EgoRun:
         return self.lot.n_spots - occupied
 
     def free_spots_at(self, node: str) -> list[str]:
-        return [f"{node}{side}" for side in self.lot.nodes[node].sides
-                if not self.traffic.spot_taken(f"{node}{side}")]
+        return [
+            f"{node}{side}"
+            for side in self.lot.nodes[node].sides
+            if not self.traffic.spot_taken(f"{node}{side}")
+        ]
 
     def free_nodes(self) -> frozenset[str]:
         return frozenset(n for n in self.lot.spot_nodes if self.free_spots_at(n))
@@ -173,7 +211,7 @@ class EgoRun:
                 self.step()
 
     def wait_at_gate(self) -> bool:
-        """Hold the ego at the gate while the counter shows a full lot; False if patience ran out."""
+        """Hold the ego at the gate while the lot shows full; False if the patience ran out."""
         patience = self.scenario.episode.patience_s
         start = self.api.simulation.getTime()
         while self.counter() <= 0:
@@ -208,8 +246,9 @@ class EgoRun:
         self.out.walk_m = math.dist((x, y), self.door_xy)
 
     # --- the planner-driven ego -------------------------------------------------------
-    def run_planner(self, make: Callable[[frozenset[str]], Planner], rng: np.random.Generator,
-                    timed_decide) -> Outcome:
+    def run_planner(
+        self, make: Callable[[frozenset[str]], Planner], rng: np.random.Generator, timed_decide
+    ) -> Outcome:
         out = self.out
         episode = self.scenario.episode
         if not self.wait_at_gate():
@@ -245,10 +284,13 @@ class EgoRun:
                         out.replans += 1
                     knowledge = knowledge.sense_again(
                         len(self.free_spots_at(knowledge.here)),
-                        self.api.simulation.getTime() - start_time)
+                        self.api.simulation.getTime() - start_time,
+                    )
                     continue
                 if decision.next is not None:
-                    veh.setRoute(EGO, [edge, *self.netmap.move_edges(knowledge.here, decision.next)])
+                    veh.setRoute(
+                        EGO, [edge, *self.netmap.move_edges(knowledge.here, decision.next)]
+                    )
                     return knowledge, decision.next, False
                 # the lap is complete without parking
                 if self.traffic.frozen:
@@ -282,7 +324,8 @@ class EgoRun:
                     self.target = self.target_area = None
                     free = len(self.free_spots_at(knowledge.here))
                     knowledge = knowledge.sense_again(free, now - start_time).with_counter(
-                        self.counter())
+                        self.counter()
+                    )
                     knowledge, expected, gave_out = decide(knowledge, last_edge)
                     continue
             elapsed = now - start_time
@@ -309,8 +352,9 @@ class EgoRun:
             if node != expected:
                 raise RuntimeError(f"the ego arrived at {node}, expected {expected}")
             out.path.append(node)
-            knowledge = knowledge.arrive(node, len(self.free_spots_at(node)), self.counter(),
-                                         elapsed)
+            knowledge = knowledge.arrive(
+                node, len(self.free_spots_at(node)), self.counter(), elapsed
+            )
             knowledge, expected, gave_out = decide(knowledge, edge)
 
     def book(self, node: str, edge: str) -> bool:

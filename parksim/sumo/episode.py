@@ -45,9 +45,12 @@ def run_sumo_episode(
     on_decision=None,
     on_booked=None,
     traffic: bool = True,
+    use_traci: bool = False,
 ) -> EpisodeResult:
     """One SUMO episode; ``traffic=False`` freezes the background whatever the scenario says.
 
+    ``gui=True`` watches the run in sumo-gui (traci; needs a display), ``use_traci=True`` runs
+    headless SUMO through traci instead of libsumo (same results, slower).
     ``on_decision(run, knowledge)`` and ``on_booked(run, spot)`` are called at every decision
     and booking (for tests and instrumentation); they see the running simulation.
     """
@@ -60,15 +63,20 @@ def run_sumo_episode(
     netmap = NetMap(lot)
     files = net_for(scenario)
     dt = step_length(scenario, netmap)
-    target = lot.door if ctx.costs.settings.target == "door" else dict(lot.layout.points)[
-        ctx.costs.settings.target]
+    target = (
+        lot.door
+        if ctx.costs.settings.target == "door"
+        else dict(lot.layout.points)[ctx.costs.settings.target]
+    )
     door = door_xy(netmap, target)
     fields = base_record(scenario, strategy, seed, "sumo", ctx.settings.solver)
     fields["sumo_version"] = sumo_version()
     free_spots = draw_free_spots(lot, scenario.occupancy, seed)
     taken = [s.id for s in lot.spots if s.id not in free_spots]
     rng = stream(seed, PLANNER_STREAM)
-    with open_sumo(files, dt, seed, gui=gui, rerouter=strategy == REROUTE) as api:
+    with open_sumo(
+        files, dt, seed, gui=gui, rerouter=strategy == REROUTE, use_traci=use_traci
+    ) as api:
         bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=strategy == REROUTE)
         speed = scenario.episode.speed_mps or 4.0
         bg.define_types(speed)
@@ -81,7 +89,8 @@ def run_sumo_episode(
             else:
                 out = run.run_planner(
                     lambda free_nodes: make_planner(strategy, ctx, free_nodes=free_nodes),
-                    rng, timed_decide,
+                    rng,
+                    timed_decide,
                 )
         except Exception as err:  # noqa: BLE001 - the record says what went wrong
             out = run.out
@@ -95,7 +104,8 @@ def _record(scenario: Scenario, fields: dict, out: Outcome) -> EpisodeResult:
         free_at_entry=out.free_at_entry,
         occupancy=1.0 - out.free_at_entry / lot.n_spots if lot.n_spots else math.nan,
         oracle_cost=oracle_cost(scenario, set(out.free_nodes_at_entry), out.free_at_entry)
-        if out.free_nodes_at_entry else math.nan,
+        if out.free_nodes_at_entry
+        else math.nan,
         outcome=out.outcome,
         cycles=out.cycles,
         replans=out.replans,

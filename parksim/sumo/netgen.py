@@ -109,8 +109,15 @@ class NetFiles:
         return self.directory / "layout.json"
 
     def all(self) -> tuple[Path, ...]:
-        return (self.nodes, self.edges, self.net, self.additional, self.rerouter, self.config,
-                self.manifest)
+        return (
+            self.nodes,
+            self.edges,
+            self.net,
+            self.additional,
+            self.rerouter,
+            self.config,
+            self.manifest,
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -238,13 +245,17 @@ class NetMap:
             for c in (1, lot.columns):
                 out.append((node_id(r, c), *self.xy(node_id(r, c))))
             for k in range(1, lot.columns):
-                x = self.xy(node_id(r, k + 1))[0] - half if k < lot.columns - 1 else (
-                    self.xy(node_id(r, k))[0] + half
+                x = (
+                    self.xy(node_id(r, k + 1))[0] - half
+                    if k < lot.columns - 1
+                    else (self.xy(node_id(r, k))[0] + half)
                 )
                 out.append((self.boundary(r, k), x, self.xy(node_id(r, 1))[1]))
         gx, gy = self.xy(ENTRANCE)
         out.append(("gate", gx, gy))
-        out.append(("outside", gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy))
+        out.append(
+            ("outside", gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy)
+        )
         return out
 
     def _edge_specs(self) -> list[tuple[str, str, str]]:
@@ -372,11 +383,20 @@ def build_net(lot: Lot, directory: str | Path, name: str) -> NetFiles:
     files.edges.write_text(netmap.plain_edges(), encoding="utf-8")
     cmd = [
         netconvert_binary(),
-        "-n", files.nodes.name, "-e", files.edges.name, "-o", files.net.name,
-        "--no-warnings", "true",
-        "--default.junctions.radius", "4",
-        "--offset.disable-normalization", "true",
-        "--no-turnarounds", "true",
+        "-n",
+        files.nodes.name,
+        "-e",
+        files.edges.name,
+        "-o",
+        files.net.name,
+        "--no-warnings",
+        "true",
+        "--default.junctions.radius",
+        "4",
+        "--offset.disable-normalization",
+        "true",
+        "--no-turnarounds",
+        "true",
     ]
     done = subprocess.run(cmd, cwd=directory, capture_output=True, text=True)
     if done.returncode != 0:

@@ -76,7 +76,9 @@ class Traffic:
         self._spot_ids = [s.id for s in lot.spots]
         self._all_areas = {s: self.netmap.areas_of_spot(s) for s in self._spot_ids}
         if self.settings.spot_choice == "door":
-            walk = np.array([math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids])
+            walk = np.array(
+                [math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids]
+            )
             self._weights = np.exp(-walk / max(self.settings.door_scale_m, 1e-9))
         else:
             self._weights = np.ones(len(self._spot_ids))
@@ -116,8 +118,9 @@ class Traffic:
                 remaining *= float(self._clock.uniform())  # part of a stay is already over
             vid = self._new_id("p")
             edge = self._edge_of(area)
-            self.api.vehicle.add(vid, self._route_id(self._path(edge, "leave")), typeID=BG_TYPE,
-                                 departPos="stop")
+            self.api.vehicle.add(
+                vid, self._route_id(self._path(edge, "leave")), typeID=BG_TYPE, departPos="stop"
+            )
             self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
             self.claims[spot] = vid
             self.holding[vid] = spot
@@ -206,7 +209,8 @@ class Traffic:
 
     def _candidates(self, exclude: str | None) -> list[int]:
         return [
-            i for i, s in enumerate(self._spot_ids)
+            i
+            for i, s in enumerate(self._spot_ids)
             if s not in self.claims and s != exclude and not self.spot_taken(s)
         ]
 
@@ -304,8 +308,9 @@ class Traffic:
         twin = next(a for a in self._all_areas[spot] if a != area)
         sid = self._new_id("s")
         edge = self._edge_of(twin)
-        self.api.vehicle.add(sid, self._route_id(self._path(edge, "leave")), typeID=SHADOW_TYPE,
-                             departPos="stop")
+        self.api.vehicle.add(
+            sid, self._route_id(self._path(edge, "leave")), typeID=SHADOW_TYPE, departPos="stop"
+        )
         self.api.vehicle.setParkingAreaStop(sid, twin, duration=FROZEN_STAY_S)
         self.shadows[spot] = sid
 

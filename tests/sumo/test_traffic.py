@@ -26,8 +26,9 @@ def sumo_occupancy(api, netmap) -> int:
 def busy(scenario, **traffic):
     """paper_ivc with a lively lot: many arrivals and short stays."""
     sc = scenario("paper_ivc")
-    settings = dataclasses.replace(sc.traffic, arrivals_per_hour=900.0, stay_mean_s=120.0,
-                                   **traffic)
+    settings = dataclasses.replace(
+        sc.traffic, arrivals_per_hour=900.0, stay_mean_s=120.0, **traffic
+    )
     return dataclasses.replace(sc, traffic=settings)
 
 
@@ -41,10 +42,12 @@ def test_counter_is_sumo_occupancy_at_every_decision(strategy, seed, scenario):
         seen.append((knowledge.counter, run.lot.n_spots - sumo_occupancy(run.api, run.netmap)))
         # never two cars in one spot (its two areas)
         pa = run.api.parkingarea
-        spots_ok.append(all(
-            sum(pa.getVehicleCount(a) for a in run.netmap.areas_of_spot(s.id)) <= 1
-            for s in run.lot.spots
-        ))
+        spots_ok.append(
+            all(
+                sum(pa.getVehicleCount(a) for a in run.netmap.areas_of_spot(s.id)) <= 1
+                for s in run.lot.spots
+            )
+        )
 
     record = run_sumo_episode(sc, strategy, seed, solver="exact", on_decision=check)
     assert record.error == "" and record.outcome == "parked"
@@ -104,8 +107,9 @@ def test_a_full_frozen_lot_ends_as_no_spot(inline):
 
 
 def test_a_spot_freed_while_waiting_at_the_gate_is_taken(inline):
-    sc = full_lot(inline, arrivals_per_hour=1.0, stay_distribution="fixed", stay_mean_s=10.0,
-                  warmup_s=0.0)
+    sc = full_lot(
+        inline, arrivals_per_hour=1.0, stay_distribution="fixed", stay_mean_s=10.0, warmup_s=0.0
+    )
     record = run_episode(sc, "meek", 0, "sumo")
     assert record.outcome == "parked" and record.error == ""
 
@@ -135,3 +139,13 @@ def test_gui_without_a_display_is_a_clear_error(scenario, monkeypatch):
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     with pytest.raises(SumoUnavailable, match="display"):
         run_episode(scenario("paper_iva"), "guarded", 0, "sumo", gui=True)
+
+
+def test_traci_gives_the_libsumo_record(scenario):
+    """The traci path (the one sumo-gui uses) drives the same episode as libsumo."""
+    sc = busy(scenario)
+    a = run_sumo_episode(sc, "prudent", 3).to_json()
+    b = run_sumo_episode(sc, "prudent", 3, use_traci=True).to_json()
+    for key in WALL_CLOCK_FIELDS:
+        a.pop(key), b.pop(key)
+    assert a == b and a["outcome"] == "parked"
