@@ -140,3 +140,12 @@ def test_parked_car_sits_in_its_stall(scenario):
             x, y = api.vehicle.getPosition(vid)
             cx, cy = netmap.spot_xy(netmap.spot_of_area(area))
             assert math.dist((x, y), (cx, cy)) < 0.01
+
+
+def test_build_nets_command(tmp_path: Path, capsys):
+    from parksim.cli import main
+
+    assert main(["build-nets", "--out", str(tmp_path)]) == 0
+    assert "paper_ivc" in capsys.readouterr().out
+    assert (tmp_path / "paper_ivc" / "paper_ivc.net.xml").is_file()
+    assert (tmp_path / "paper_ivc" / "paper_ivc.sumocfg").is_file()

@@ -149,3 +149,29 @@ def test_traci_gives_the_libsumo_record(scenario):
     for key in WALL_CLOCK_FIELDS:
         a.pop(key), b.pop(key)
     assert a == b and a["outcome"] == "parked"
+
+
+def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
+    """The only free spot is taken as the ego enters: it drives a lap, a second, then no_spot."""
+    sc = inline(
+        {"rows": 2, "columns": 5, "row_gap": 19.0, "col_gap": 2.7},
+        {"mode": "fixed", "free": ["r1c3u"]},
+        episode={"patience_s": 30.0},
+        traffic={"arrivals_per_hour": 0.001, "warmup_s": 0.0},
+    )
+    laps: list[int] = []
+
+    def take_at_entry(run, knowledge):
+        laps.append(knowledge.lap_start)
+        if len(laps) == 1:
+            api = run.api
+            api.route.add("thief_route", list(api.simulation.findRoute("r1c3.e", "leave").edges))
+            api.vehicle.add("thief", "thief_route", departPos="stop")
+            api.vehicle.setParkingAreaStop("thief", "r1c3u.e", duration=1e5)
+
+    record = run_sumo_episode(sc, "meek", 0, on_decision=take_at_entry)
+    assert record.error == "" and record.outcome == "no_spot"
+    assert record.free_at_entry == 1
+    assert len(set(laps)) >= 2, "a new lap should have started"
+    assert record.search_time_s > 30.0
+    assert record.row()["outcome"] == "no_spot"
