@@ -106,7 +106,8 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "door_scale_m": Key("float", 30.0, "SUMO: 'door' choice weight exp(-distance/scale).",
                             minimum=0),
         "warmup_s": Key("float", 60.0, "SUMO: simulated time before the ego enters.", minimum=0),
-        "step_length": Key("float", 0.5, "SUMO: simulation step (s).", minimum=0),
+        "step_length": Key("float", 0.5, "SUMO: simulation step (s); halved as needed so that"
+                           " the shortest edge is at least 2 x speed x step long.", minimum=0),
     },
     "sweep": {
         "strategies": Key("list[str]", ["guarded", "secure", "prudent", "meek", "oracle"],

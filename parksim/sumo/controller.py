@@ -230,8 +230,10 @@ class EgoRun:
         self.api.route.add("ego_start", ["entrance"])
         self.api.vehicle.add(EGO, "ego_start", typeID=EGO_TYPE, departSpeed="max")
         self.api.vehicle.setSpeedFactor(EGO, 1.0)
+        start = self.api.simulation.getTime()
         while EGO not in self.api.vehicle.getIDList():
-            self.step()
+            if self.step() - start > SETTLE_LIMIT_S:
+                raise RuntimeError("the ego could not be inserted at the entrance")
 
     def _finish_parked(self, start_time: float, odo0: float) -> None:
         veh = self.api.vehicle
@@ -367,7 +369,6 @@ class EgoRun:
             except self.errors:
                 continue
             self.target, self.target_area = spot, area
-            self.traffic.ego_booked(spot)
             if self.on_booked is not None:
                 self.on_booked(self, spot)
             return True

@@ -21,6 +21,7 @@ Id mapping (graph ids of :mod:`parksim.lot` -> SUMO ids):
 - A spot ``r2c3u`` is two parking areas of capacity 1, one per heading, sharing the same
   ``<space>``: ``r2c3u.e`` on lane ``r2c3.e_0`` and ``r2c3u.w`` on ``r2c3.w_0``. The spot is
   taken when either holds a car; the controller and the traffic never let both hold one.
+  (SUMO cannot reach a parking area from the opposite edge, eclipse-sumo/sumo#15917, hence two.)
 
 Geometry: SUMO's y axis points up, so lot y (growing from row 1 downward) is negated and row 1 is
 north. Spot sides: ``u`` is north of the aisle, ``d`` south. Scale rule: lot coordinates are

@@ -29,10 +29,6 @@ BG_TYPE = "bg"
 SHADOW_TYPE = "shadow"
 
 
-class SumoApiError(Exception):
-    """Stands for the errors a SUMO call may raise (set from the running API's module)."""
-
-
 def sumo_errors(api) -> tuple[type[BaseException], ...]:
     """The exceptions a stop call may raise: TraCIException and FatalTraCIError (SUMO_NOTES 7.6)."""
     import traci.exceptions as tex
@@ -167,9 +163,6 @@ class Traffic:
                 continue
             if self.mirror_twins:
                 self._add_shadow(spot, area)
-
-    def ego_booked(self, spot: str) -> None:
-        """Nothing to do: whoever gets to a spot first takes it (claims bind background cars)."""
 
     # --- queries ----------------------------------------------------------------------
     def spot_taken(self, spot: str) -> bool:
