@@ -110,13 +110,22 @@ def bench_timings(quick: bool) -> pd.DataFrame:
                 except ActionSpaceTooLarge:
                     continue
                 rows.append(
-                    dict(spots=spots, occupied=occupied, strategy=strategy, solver=solver,
-                         decisions=len(times), median_ms=float(np.median(times)),
-                         max_ms=float(np.max(times)))
+                    dict(
+                        spots=spots,
+                        occupied=occupied,
+                        strategy=strategy,
+                        solver=solver,
+                        decisions=len(times),
+                        median_ms=float(np.median(times)),
+                        max_ms=float(np.max(times)),
+                    )
                 )
-                print(f"  {spots:>6} spots  occ {occupied:.2f}  {strategy:<8} {solver:<9}"
-                      f" median {rows[-1]['median_ms']:9.3f} ms  max {rows[-1]['max_ms']:9.3f} ms"
-                      f"  ({len(times)} decisions)", flush=True)
+                print(
+                    f"  {spots:>6} spots  occ {occupied:.2f}  {strategy:<8} {solver:<9}"
+                    f" median {rows[-1]['median_ms']:9.3f} ms  max {rows[-1]['max_ms']:9.3f} ms"
+                    f"  ({len(times)} decisions)",
+                    flush=True,
+                )
     return pd.DataFrame(rows)
 
 
@@ -135,9 +144,15 @@ def bench_sampled_error(quick: bool) -> pd.DataFrame:
                 s = sampled.decide(knowledge, np.random.default_rng(i))
                 for move, value in e.values.items():
                     rows.append(
-                        dict(occupied=occupied, strategy=strategy, state=i, direction=move,
-                             exact=value, sampled=s.values.get(move, np.nan),
-                             same_decision=(e.park, e.next) == (s.park, s.next))
+                        dict(
+                            occupied=occupied,
+                            strategy=strategy,
+                            state=i,
+                            direction=move,
+                            exact=value,
+                            sampled=s.values.get(move, np.nan),
+                            same_decision=(e.park, e.next) == (s.park, s.next),
+                        )
                     )
     frame = pd.DataFrame(rows)
     frame["error"] = frame["exact"] - frame["sampled"]
@@ -160,8 +175,10 @@ def main() -> None:
         exact = med.get((180, occupied, "guarded", "exact"))
         sampled = med.get((180, occupied, "guarded", "sampled"))
         if exact and sampled:
-            print(f"180 spots, occupied {occupied}: exact guarded is {sampled / exact:,.0f}x"
-                  " faster than sampled (caps 1000)")
+            print(
+                f"180 spots, occupied {occupied}: exact guarded is {sampled / exact:,.0f}x"
+                " faster than sampled (caps 1000)"
+            )
     print("\nsampled (caps 1000) against exact on the 180-spot lot")
     errors = bench_sampled_error(args.quick)
     errors.to_csv(OUT / "sampled_error.csv", index=False)

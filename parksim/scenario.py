@@ -208,7 +208,14 @@ SCHEMA: dict[str, dict[str, Key]] = {
             positive=True,
         ),
         "warmup_s": Key("float", 60.0, "SUMO: simulated time before the ego enters.", minimum=0),
-        "step_length": Key("float", 0.5, "SUMO: simulation step (s).", minimum=0, positive=True),
+        "step_length": Key(
+            "float",
+            0.5,
+            "SUMO: simulation step (s); halved as needed so that the shortest edge is at least"
+            " 2 x speed x step long.",
+            minimum=0,
+            positive=True,
+        ),
     },
     "sweep": {
         "strategies": Key(
