@@ -183,6 +183,14 @@ class Lot:
             for side in self.nodes[nid].sides
         )
 
+    @cached_property
+    def aisles(self) -> tuple[int, ...]:
+        """Rows that hold at least one spot: the aisles a traversal must cover.
+
+        A row without spots (``layout.sides``) is never entered: it offers nothing.
+        """
+        return tuple(sorted({self.nodes[n].row for n in self.spot_nodes}))
+
     @property
     def n_spots(self) -> int:
         return len(self.spots)

@@ -160,6 +160,9 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "enumerate_max_arrangements": Key(
             "int", 2_000_000, "enumerate: refuse larger A_p.", minimum=1
         ),
+        "enumerate_max_actions": Key(
+            "int", 5040, "enumerate: refuse larger A_v (5040 = 7! traversals).", minimum=1
+        ),
     },
     "episode": {
         "max_cycles": Key(

@@ -63,9 +63,19 @@ def lots(draw, max_rows: int = 4, max_columns: int = 8) -> tuple[Lot, CostModel]
 
 @st.composite
 def lot_states(
-    draw, max_rows: int = 4, max_columns: int = 8, max_free: int | None = None, min_free: int = 0
+    draw,
+    max_rows: int = 4,
+    max_columns: int = 8,
+    max_free: int | None = None,
+    min_free: int = 0,
+    drift: bool = False,
+    laps: bool = False,
 ) -> LotState:
-    """A state reached by legal driving (random completable moves) on a random lot."""
+    """A state reached by legal driving (random completable moves) on a random lot.
+
+    ``drift``: the counter may differ from the true free count by up to 3 (n_a is clipped);
+    ``laps``: the car may start a new lap when a traversal is complete.
+    """
     lot, costs = draw(lots(max_rows, max_columns))
     spot_ids = [s.id for s in lot.spots]
     high = len(spot_ids) if max_free is None else min(max_free, len(spot_ids))
@@ -76,13 +86,20 @@ def lot_states(
     free_at: dict[str, int] = {}
     for spot in free:
         free_at[spot_node[spot]] = free_at.get(spot_node[spot], 0) + 1
-    knowledge = Knowledge.at_entrance(len(free))
+    # The counter may disagree with the truth (the lot changed under the car): n_a is clipped.
+    counter = max(0, len(free) + (draw(st.integers(-3, 3)) if drift else 0))
+    knowledge = Knowledge.at_entrance(counter)
     for choice in draw(st.lists(st.integers(0, 1), max_size=40)):
         moves = directions(lot, knowledge)
         if not moves:
-            break
+            if not (laps and draw(st.booleans())):
+                break
+            knowledge = knowledge.new_lap()  # a second lap, as under background traffic
+            moves = directions(lot, knowledge)
+            if not moves:
+                break
         move = moves[choice % len(moves)]
-        knowledge = knowledge.arrive(move, free_at.get(move, 0), len(free))
+        knowledge = knowledge.arrive(move, free_at.get(move, 0), counter)
     return LotState(lot, costs, free, free_at, knowledge)
 
 

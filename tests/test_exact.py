@@ -1,7 +1,8 @@
 """The exact solver is the enumeration, without enumerating (SPEC section 5).
 
 Both strategies, on random small lots (1-4 aisles, up to 6 spot nodes per aisle, random
-capacities, occupancies, cost weights and positions reached by legal driving): the exact solver
+capacities, occupancies, cost weights, counters that disagree with what was seen, and positions
+reached by legal driving, second laps included): the exact solver
 gives the same worst-case value per direction (within 1e-9) and the same decision as the
 enumeration of both action sets. 2,200 generated cases in all.
 """
@@ -51,7 +52,7 @@ def _compare(state) -> None:
 
 
 @settings(max_examples=1600, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(lot_states(max_rows=3, max_columns=6, max_free=6))
+@given(lot_states(max_rows=3, max_columns=6, max_free=6, drift=True, laps=True))
 def test_exact_equals_enumeration_on_small_lots(state):
     _compare(state)
 
@@ -61,13 +62,13 @@ def test_exact_equals_enumeration_on_small_lots(state):
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
-@given(lot_states(max_rows=4, max_columns=8, max_free=4))
+@given(lot_states(max_rows=4, max_columns=8, max_free=4, drift=True, laps=True))
 def test_exact_equals_enumeration_on_four_aisle_lots(state):
     _compare(state)
 
 
 @settings(max_examples=300, deadline=None)
-@given(lot_states(max_rows=5, max_columns=7))
+@given(lot_states(max_rows=5, max_columns=7, laps=True))
 def test_shortest_walk_search_equals_the_search_that_tracks_aisles(state):
     """The fast search over (node, heading) gives the exact cost to every node."""
     lot, knowledge = state.lot, state.knowledge

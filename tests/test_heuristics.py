@@ -63,3 +63,35 @@ def test_heuristics_park_whenever_a_spot_is_free_and_never_beat_the_oracle(state
         record = run_graph_episode(scenario, strategy, 0)
         assert record.outcome == "parked", strategy
         assert record.cost >= record.oracle_cost - 1e-9
+
+
+def test_heuristics_rank_aisles_by_the_costs_target_not_the_door():
+    """With the terminal cost measured to a charger in row 3, prudent starts with aisle 3."""
+    from parksim.scenario import parse_scenario
+
+    scenario = parse_scenario(
+        {
+            "layout": {"rows": 3, "columns": 6, "points": {"charger": [5.0, 2.0]}},
+            "costs": {"target": "charger"},
+            "occupancy": {"mode": "fixed", "free": ["r3c4", "r3c2", "r1c2", "r1c3"]},
+        }
+    )
+    record = run_episode(scenario, "prudent", 0)
+    assert record.path[:3] == ["entrance", "r3c6", "r3c5"]  # aisle 3 first, not aisle 1
+    assert "r3c4" in record.path and record.parked_node != "r3c4"  # passed its first spot
+    assert run_episode(scenario, "pick-a-row", 0).parked_node == "r3c4"
+
+
+@pytest.mark.parametrize("strategy", HEURISTICS + ["guarded", "secure"])
+def test_a_row_without_spots_is_never_driven(strategy):
+    from parksim.scenario import parse_scenario
+
+    scenario = parse_scenario(
+        {
+            "layout": {"rows": 3, "columns": 6, "sides": {"r1": ""}},
+            "occupancy": {"mode": "fixed", "free": ["r3c2", "r2c5"]},
+        }
+    )
+    record = run_episode(scenario, strategy, 0)
+    assert record.outcome == "parked"
+    assert not any(n in record.path for n in ("r1c2", "r1c3", "r1c4", "r1c5"))

@@ -107,12 +107,19 @@ def test_vehicle_actions_at_the_entrance_number_r_factorial(rows):
     assert act.count_vehicle_actions(lot, at_corner) == math.factorial(rows)
 
 
-@settings(max_examples=150, deadline=None)
-@given(lot_states(max_rows=4, max_columns=6))
-def test_can_complete_agrees_with_the_breadth_first_search(state):
-    """A move is offered iff some admissible full traversal starts with it."""
+@settings(max_examples=250, deadline=None)
+@given(lot_states(max_rows=4, max_columns=6, laps=True))
+def test_directions_and_aisle_orders_agree_with_the_breadth_first_search(state):
+    """A move is offered iff some admissible full traversal starts with it, and the traversals
+    built from aisle orders are exactly the ones the breadth-first search finds."""
     lot, knowledge = state.lot, state.knowledge
     offered = set(directions(lot, knowledge))
     traversals = act.vehicle_actions(lot, knowledge)
     starts = {t[1] for t in traversals if len(t) > 1}
     assert offered == starts
+    orders = act.aisle_orders(lot, knowledge)
+    if offered:
+        assert {act.traversal_of_order(lot, knowledge, o) for o in orders} == set(traversals)
+        assert act.count_vehicle_actions(lot, knowledge) == len(traversals)
+        moves = act.first_moves(lot, knowledge, orders)
+        assert moves == [act.traversal_of_order(lot, knowledge, o)[1] for o in orders]

@@ -15,7 +15,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -37,7 +37,6 @@ def vehicle_actions(lot: Lot, knowledge: Knowledge) -> list[tuple[str, ...]]:
     """
     here, prev = knowledge.here, knowledge.prev
     unexplored = knowledge.unvisited_aisles(lot)
-    current = lot.aisle_of(here)
     frontier = deque([((prev, here) if prev else (here,), unexplored)])
     done: list[tuple[str, ...]] = []
     while frontier:
@@ -55,40 +54,37 @@ def vehicle_actions(lot: Lot, knowledge: Knowledge) -> list[tuple[str, ...]]:
                 frontier.append(((*walk, nxt), todo - {row}))
             else:
                 frontier.append(((*walk, nxt), todo))
-    del current
     return sorted(done)
 
 
 def traversal_running_costs(
-    lot: Lot, costs_edge: dict, traversal: Sequence[str], nodes: Sequence[str]
+    edge_cost: Mapping[tuple[str, str], float], traversal: Sequence[str], nodes: Sequence[str]
 ) -> np.ndarray:
     """Running cost from the start of ``traversal`` to the first arrival at each of ``nodes``."""
     first: dict[str, float] = {}
     total = 0.0
     first[traversal[0]] = 0.0
     for a, b in zip(traversal, traversal[1:], strict=False):
-        total += costs_edge[(a, b)]
+        total += edge_cost[(a, b)]
         first.setdefault(b, total)
     return np.array([first.get(n, INF) for n in nodes])
 
 
-def _start_position(lot: Lot, knowledge: Knowledge) -> tuple[str, str | None, float]:
-    """Where an aisle order starts: (connector, how it got there, cost so far)."""
-    here, prev = knowledge.here, knowledge.prev
-    if here == ENTRANCE:
-        corner = lot.entrance_corner
-        return corner, ENTRANCE, None  # type: ignore[return-value]
-    return here, prev, 0.0  # type: ignore[return-value]
-
-
 def _first_aisles(lot: Lot, knowledge: Knowledge, unvisited: frozenset[int]) -> list[int]:
-    """Aisles an order may start with, given the heading (no U-turn on a connector)."""
+    """Aisles an order may start with, given the heading (no U-turns).
+
+    On a connector heading up or down, only aisles at this row or ahead; just out of an aisle
+    (possible with the aisle unvisited only after a new lap), not that aisle again.
+    """
     here, prev = knowledge.here, knowledge.prev
     if lot.aisle_of(here) is not None or here == ENTRANCE:
         return sorted(unvisited)
+    row = lot.nodes[here].row
     if lot.heading_is_vertical(prev, here):
-        step = lot.nodes[here].row - lot.nodes[prev].row  # type: ignore[index]
-        return sorted(a for a in unvisited if (a - lot.nodes[here].row) * step >= 0)
+        step = row - lot.nodes[prev].row  # type: ignore[index]
+        return sorted(a for a in unvisited if (a - row) * step >= 0)
+    if prev is not None and lot.aisle_of(prev) == row:
+        return sorted(unvisited - {row})
     return sorted(unvisited)
 
 
@@ -139,20 +135,15 @@ def traversal_of_order(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> 
         prev = walk[-1]
         walk.append(nxt)
     if walk[-1] == ENTRANCE:
-        prev = ENTRANCE
         walk.append(lot.entrance_corner)
     for row in order:
         node = lot.nodes[walk[-1]]
         col = node.col
         step = 1 if row > node.row else -1
         for r in range(node.row + step, row + step, step) if row != node.row else ():
-            prev = walk[-1]
             walk.append(f"r{r}c{col}")
         cols = range(2, lot.columns + 1) if col == 1 else range(lot.columns - 1, 0, -1)
-        for c in cols:
-            prev = walk[-1]
-            walk.append(f"r{row}c{c}")
-    del prev
+        walk.extend(f"r{row}c{c}" for c in cols)
     return tuple(walk)
 
 
@@ -217,10 +208,19 @@ def order_costs(
     return np.minimum(d, base[None, :])
 
 
-def first_move(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> str | None:
-    """The direction (second node) of the traversal that drives ``order``."""
-    traversal = traversal_of_order(lot, knowledge, order)
-    return traversal[1] if len(traversal) > 1 else None
+def first_moves(
+    lot: Lot, knowledge: Knowledge, orders: Sequence[Sequence[int]]
+) -> list[str | None]:
+    """The direction (second node) of each order's traversal; it depends on the first aisle only."""
+    by_first: dict[int | None, str | None] = {}
+    out = []
+    for order in orders:
+        first = order[0] if order else None
+        if first not in by_first:
+            traversal = traversal_of_order(lot, knowledge, order[:1])
+            by_first[first] = traversal[1] if len(traversal) > 1 else None
+        out.append(by_first[first])
+    return out
 
 
 # --- A_p: the lot's arrangements --------------------------------------------------------

@@ -44,6 +44,7 @@ class PlannerSettings:
     sample_arrangements: int = 1000
     secure_max_actions: int = 720  # beyond this the secure strategy samples A_v (and says so)
     enumerate_max_arrangements: int = 2_000_000
+    enumerate_max_actions: int = 5040  # 7 aisles
 
 
 @dataclass(frozen=True)
@@ -92,13 +93,21 @@ class Planner(Protocol):
 
 # --- shared helpers ---------------------------------------------------------------------
 @lru_cache(maxsize=4096)
-def aisle_door_distance(lot: Lot, row: int) -> float:
-    """How near an aisle is to the door: its nearest spot-side node's distance."""
-    return min(lot.distance_to(n, lot.door) for n in lot.aisle_nodes(row))
+def aisle_rank(lot: Lot, costs: CostModel | None, row: int) -> float:
+    """How good an aisle is: its best spot's terminal cost (the door distance without costs).
+
+    With the paper's terminal cost this is how near the aisle comes to the door; with another
+    target (a charger, say) it follows that target.
+    """
+    nodes = [n for n in lot.aisle_nodes(row) if lot.capacity(n) > 0] or list(lot.aisle_nodes(row))
+    if costs is None:
+        return min(lot.distance_to(n, lot.door) for n in nodes)
+    return min(costs.terminal[n] for n in nodes)
 
 
-def aisles_by_door(lot: Lot) -> list[int]:
-    return sorted(range(1, lot.rows + 1), key=lambda r: (aisle_door_distance(lot, r), r))
+def aisles_by_rank(lot: Lot, costs: CostModel | None = None) -> list[int]:
+    """The aisles with spots, best first (ties: the lower row)."""
+    return sorted(lot.aisles, key=lambda r: (aisle_rank(lot, costs, r), r))
 
 
 def next_aisle(lot: Lot, knowledge: Knowledge, move: str) -> int | None:
@@ -117,11 +126,12 @@ def next_aisle(lot: Lot, knowledge: Knowledge, move: str) -> int | None:
     return node.row if node.row in unvisited else None
 
 
-def directions(lot: Lot, knowledge: Knowledge) -> list[str]:
+def directions(lot: Lot, knowledge: Knowledge, costs: CostModel | None = None) -> list[str]:
     """Completable next nodes, best first by the tie-break rule.
 
-    Tie-break (SPEC section 5): prefer the direction whose next aisle is nearest the door, then
-    the smaller node id. Planners take the first of equally good directions from this order.
+    Tie-break (SPEC section 5): prefer the direction whose next aisle is nearest the door (with
+    ``costs``: whose best spot has the least terminal cost), then the smaller node id. Planners
+    take the first of equally good directions from this order.
     """
     prev, here = knowledge.prev, knowledge.here
     unvisited = knowledge.unvisited_aisles(lot)
@@ -138,11 +148,6 @@ def directions(lot: Lot, knowledge: Knowledge) -> list[str]:
 
     def rank(move: str) -> tuple[float, str]:
         aisle = next_aisle(lot, knowledge, move)
-        return (aisle_door_distance(lot, aisle) if aisle else math.inf, move)
+        return (aisle_rank(lot, costs, aisle) if aisle else math.inf, move)
 
     return sorted(moves, key=rank)
-
-
-def lap_done(lot: Lot, knowledge: Knowledge) -> bool:
-    """No completable move is left: every aisle has been driven in this lap."""
-    return not directions(lot, knowledge)

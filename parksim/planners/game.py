@@ -61,6 +61,12 @@ def _enumerated_values(
     capacity = geo.capacity[idx]
     n_available = knowledge.n_available(lot)
     if rng is None:
+        count = act.count_vehicle_actions(lot, knowledge)
+        if count > settings.enumerate_max_actions:
+            raise act.ActionSpaceTooLarge(
+                f"A_v has {count} traversals (limit {settings.enumerate_max_actions}):"
+                " use the exact or sampled solver"
+            )
         traversals = act.vehicle_actions(lot, knowledge)
         arrangements = act.lot_actions(capacity, n_available, settings.enumerate_max_arrangements)
     else:
@@ -74,7 +80,7 @@ def _enumerated_values(
             settings.enumerate_max_arrangements,
         )
     traversals = [t for t in traversals if len(t) > 1]
-    run = np.array([act.traversal_running_costs(lot, costs.edge, t, nodes) for t in traversals])
+    run = np.array([act.traversal_running_costs(costs.edge, t, nodes) for t in traversals])
     run = run.reshape(len(traversals), len(nodes))
     total = costs.w_running * run + costs.w_terminal * geo.terminal[idx][None, :]
     groups = [t[1] for t in traversals]
@@ -91,7 +97,7 @@ class GuardedPlanner:
 
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         ctx = self.ctx
-        moves = directions(ctx.lot, knowledge)
+        moves = directions(ctx.lot, knowledge, ctx.costs)
         park_cost = _park_cost(ctx, knowledge)
         if not moves:
             return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
@@ -117,7 +123,7 @@ class SecurePlanner:
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         ctx = self.ctx
         lot, settings = ctx.lot, ctx.settings
-        moves = directions(lot, knowledge)
+        moves = directions(lot, knowledge, ctx.costs)
         park_cost = _park_cost(ctx, knowledge)
         if not moves:
             return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
@@ -128,7 +134,7 @@ class SecurePlanner:
             else:  # too many traversals to list: a uniform sample, reported as approximate
                 orders = act.sample_aisle_orders(lot, knowledge, settings.secure_max_actions, rng)
                 approximate = True
-            groups = [act.first_move(lot, knowledge, o) for o in orders]
+            groups = act.first_moves(lot, knowledge, orders)
             per_action = action_values(ctx, knowledge, orders)
         else:
             traversals, per_action, _ = _enumerated_values(

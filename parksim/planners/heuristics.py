@@ -2,7 +2,8 @@
 
 All of them sense only what the car passes and drive only admissible walks. The aisle a
 heuristic heads for is reached by the cheapest admissible walk; inside an aisle the only move is
-forward. "Door order" means the aisles sorted by how near they come to the door.
+forward. "Rank order" means the aisles with spots sorted by their best spot's terminal cost:
+with the paper's cost, by how near they come to the door.
 
 The heuristics that pass free spots on purpose (prudent, optimistic) read the lot's counter, as
 every strategy may (SPEC section 2): they never pass a free spot when the counter leaves none
@@ -17,18 +18,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from parksim.knowledge import Knowledge
-from parksim.lot import Lot
-from parksim.planners.base import Decision, PlanContext, aisles_by_door, directions
+from parksim.planners.base import Decision, PlanContext, aisles_by_rank, directions
 from parksim.routes import reach
 
 
-def _toward(ctx: PlanContext, knowledge: Knowledge, aisle: int) -> str | None:
-    """The first move of the cheapest admissible walk into ``aisle`` (None if none exists)."""
+def _toward(ctx: PlanContext, knowledge: Knowledge, aisle: int, moves: list[str]) -> str:
+    """The first move of the cheapest admissible walk into ``aisle`` (else the first move)."""
     lot = ctx.lot
-    moves = directions(lot, knowledge)
-    if len(moves) <= 1:
-        return moves[0] if moves else None
-    routes = reach(ctx.geo, knowledge.prev, knowledge.here, knowledge.visited_aisles(lot))
+    routes = reach(ctx.geo, knowledge.prev, knowledge.here, knowledge.blocked_aisles(lot))
     run = routes.costs()
     members = [ctx.geo.index[n] for n in lot.aisle_nodes(aisle) if n in ctx.geo.index]
     if not members or not np.isfinite(run[members]).any():
@@ -38,18 +35,19 @@ def _toward(ctx: PlanContext, knowledge: Knowledge, aisle: int) -> str | None:
     return step if step in moves else moves[0]
 
 
-def _next_in_door_order(lot: Lot, knowledge: Knowledge) -> int | None:
-    unvisited = knowledge.unvisited_aisles(lot)
-    return next((a for a in aisles_by_door(lot) if a in unvisited), None)
+def _next_in_rank_order(ctx: PlanContext, knowledge: Knowledge) -> int | None:
+    unvisited = knowledge.unvisited_aisles(ctx.lot)
+    return next((a for a in aisles_by_rank(ctx.lot, ctx.costs) if a in unvisited), None)
 
 
 def _drive(ctx: PlanContext, knowledge: Knowledge, aisle: int | None) -> Decision:
-    moves = directions(ctx.lot, knowledge)
+    """Move on toward ``aisle`` (forward when inside an aisle or with one way to go)."""
+    moves = directions(ctx.lot, knowledge, ctx.costs)
     if not moves:
         return Decision(park=False, next=None)
-    if ctx.lot.aisle_of(knowledge.here) is not None or aisle is None:
+    if len(moves) == 1 or aisle is None:
         return Decision(park=False, next=moves[0])
-    return Decision(park=False, next=_toward(ctx, knowledge, aisle))
+    return Decision(park=False, next=_toward(ctx, knowledge, aisle, moves))
 
 
 def _park_here(ctx: PlanContext, knowledge: Knowledge) -> Decision:
@@ -67,7 +65,7 @@ class MeekPlanner:
         if knowledge.free_here() > 0:
             return _park_here(self.ctx, knowledge)
         lot = self.ctx.lot
-        routes = reach(self.ctx.geo, knowledge.prev, knowledge.here, knowledge.visited_aisles(lot))
+        routes = reach(self.ctx.geo, knowledge.prev, knowledge.here, knowledge.blocked_aisles(lot))
         run = routes.costs()
         unvisited = knowledge.unvisited_aisles(lot)
         entry = {
@@ -83,7 +81,13 @@ class MeekPlanner:
 
 @dataclass
 class PickARowPlanner:
-    """pick-a-row: drives the aisles in door order and takes the first free spot met."""
+    """pick-a-row: commits to the best-ranked aisle (nearest the door), then the next ones in
+    rank order, and takes the first free spot met.
+
+    The literature's driver takes "the row's best free spot"; a car that senses only the spots
+    beside it and cannot U-turn cannot know which that is before passing it, so it takes the
+    first (prudent is the variant that gambles on a better one).
+    """
 
     ctx: PlanContext
     name: str = "pick-a-row"
@@ -91,18 +95,18 @@ class PickARowPlanner:
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         if knowledge.free_here() > 0:
             return _park_here(self.ctx, knowledge)
-        return _drive(self.ctx, knowledge, _next_in_door_order(self.ctx.lot, knowledge))
+        return _drive(self.ctx, knowledge, _next_in_rank_order(self.ctx, knowledge))
 
 
 @dataclass
 class PrudentPlanner:
     """prudent (Krapivsky and Redner, 2019; the paper's section IV-B baseline).
 
-    Drives the aisle nearest the door first and passes the first free spot it meets there,
-    hoping for one nearer the door. A later free spot in that aisle is taken if it is nearer the
-    door than every free spot passed. Failing that, it goes on through the aisles in door order
-    and takes the first free spot met. It takes a free spot it would pass when the counter says
-    no other is left ahead (``n_a = 0``).
+    Drives the aisle nearest the door (best in rank order) first and passes the first free spot
+    it meets there, hoping for one nearer the door. A later free spot in that aisle is taken if
+    it is nearer the door than every free spot passed. Failing that, it goes on through the
+    aisles in rank order and takes the first free spot met. It takes a free spot it would pass
+    when the counter says no other is left ahead (``n_a = 0``).
     """
 
     ctx: PlanContext
@@ -110,7 +114,7 @@ class PrudentPlanner:
 
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         lot, costs = self.ctx.lot, self.ctx.costs
-        door_aisle = aisles_by_door(lot)[0]
+        door_aisle = aisles_by_rank(lot, costs)[0]
         if knowledge.free_here() > 0:
             if lot.aisle_of(knowledge.here) != door_aisle or knowledge.n_available(lot) == 0:
                 return _park_here(self.ctx, knowledge)
@@ -122,13 +126,13 @@ class PrudentPlanner:
             here_walk = costs.terminal[knowledge.here]
             if passed and all(here_walk < costs.terminal[n] for n in passed):
                 return _park_here(self.ctx, knowledge)
-        return _drive(self.ctx, knowledge, _next_in_door_order(lot, knowledge))
+        return _drive(self.ctx, knowledge, _next_in_rank_order(self.ctx, knowledge))
 
 
 @dataclass
 class OptimisticPlanner:
     """optimistic: heads for the door end of the aisle nearest the door, passing every free
-    spot on the way, and takes the first free spot met from there on (in door order). It takes
+    spot on the way, and takes the first free spot met from there on (in rank order). It takes
     a free spot it would pass when the counter says no other is left ahead (``n_a = 0``)."""
 
     ctx: PlanContext
@@ -136,12 +140,12 @@ class OptimisticPlanner:
 
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         lot, costs = self.ctx.lot, self.ctx.costs
-        door_aisle = aisles_by_door(lot)[0]
+        door_aisle = aisles_by_rank(lot, costs)[0]
         door_end = min(lot.aisle_nodes(door_aisle), key=lambda n: (costs.terminal[n], n))
         reached = door_end in knowledge.path or knowledge.lap_start > 0
         if knowledge.free_here() > 0 and (reached or knowledge.n_available(lot) == 0):
             return _park_here(self.ctx, knowledge)
-        return _drive(self.ctx, knowledge, _next_in_door_order(lot, knowledge))
+        return _drive(self.ctx, knowledge, _next_in_rank_order(self.ctx, knowledge))
 
 
 @dataclass
@@ -154,7 +158,7 @@ class RandomPlanner:
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         if knowledge.free_here() > 0:
             return _park_here(self.ctx, knowledge)
-        moves = directions(self.ctx.lot, knowledge)
+        moves = directions(self.ctx.lot, knowledge, self.ctx.costs)
         if not moves:
             return Decision(park=False, next=None)
         return Decision(park=False, next=moves[int(rng.integers(len(moves)))])

@@ -30,9 +30,9 @@ class OraclePlanner:
         best_cost, target, walk = INF, None, [here]
         if here in self.free_nodes:
             best_cost, target = costs.park_cost(here), here
-        if not directions(lot, knowledge):
+        if not directions(lot, knowledge, costs):
             return best_cost, target, walk
-        blocked = knowledge.visited_aisles(lot)
+        blocked = knowledge.blocked_aisles(lot)
         routes = reach(geo, knowledge.prev, here, blocked)
         run = routes.costs()
         # unreachable nodes cost inf, also when w_r = 0 (0 * inf would be nan, which argmin picks)
@@ -56,6 +56,6 @@ class OraclePlanner:
         if target == knowledge.here:
             return Decision(park=True, next=None, park_cost=cost)
         if target is None:
-            moves = directions(self.ctx.lot, knowledge)
+            moves = directions(self.ctx.lot, knowledge, self.ctx.costs)
             return Decision(park=False, next=moves[0] if moves else None)
         return Decision(park=False, next=walk[1], values={walk[1]: cost})

@@ -52,7 +52,7 @@ def exact_guarded(ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]) 
     """``Jbar(g)`` for each direction ``g`` by the closed form (SPEC section 5)."""
     lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
     here = knowledge.here
-    visited = knowledge.visited_aisles(lot)
+    visited = knowledge.blocked_aisles(lot)
     idx = _unvisited(ctx, knowledge)
     n_available = knowledge.n_available(lot)
     values: dict[str, float] = {}
