@@ -13,10 +13,11 @@ import re
 import tomllib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostSettings, build_costs
+from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostModel, CostSettings, build_costs
 from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, node_id
 from parksim.planners import SOLVERS, STRATEGIES, PlannerSettings
 from parksim.planners.base import PlanContext
@@ -302,21 +303,15 @@ class Scenario:
         return replace(self, occupancy=spec)
 
 
-_LOTS: dict[Layout, Lot] = {}
-_COSTS: dict[tuple[int, CostSettings], Any] = {}
-
-
+@lru_cache(maxsize=256)
 def _lot_for(layout: Layout) -> Lot:
-    if layout not in _LOTS:
-        _LOTS[layout] = build_lot(layout)
-    return _LOTS[layout]
+    """One lot per layout, so planners' per-lot caches are shared across episodes."""
+    return build_lot(layout)
 
 
-def _costs_for(lot: Lot, settings: CostSettings):
-    key = (id(lot), settings)
-    if key not in _COSTS:
-        _COSTS[key] = build_costs(lot, settings)
-    return _COSTS[key]
+@lru_cache(maxsize=256)
+def _costs_for(lot: Lot, settings: CostSettings) -> CostModel:
+    return build_costs(lot, settings)
 
 
 def _replace_solver(settings: PlannerSettings, solver: str) -> PlannerSettings:
