@@ -31,9 +31,12 @@ def plot_episode(
         free_spots = draw_free_spots(lot, scenario.occupancy, record.seed)
     lay = lot.layout
     width, depth = lay.col_gap * 0.9, min(lay.row_gap * 0.32, lay.col_gap * 2.0)
-    fig_w = min(16.0, max(6.0, lot.columns * 0.45))
-    fig_h = min(12.0, max(3.5, lot.rows * 1.3 + 1.5))
-    fig, ax = plt.subplots(figsize=(fig_w, fig_h))
+    data_w = (lot.columns + 1) * lay.col_gap
+    data_h = (lot.rows - 1) * lay.row_gap + 2.5 * depth + lay.row_gap * 0.3
+    scale = 11.0 / max(data_w, data_h)
+    fig, ax = plt.subplots(
+        figsize=(max(5.0, data_w * scale + 1.5), max(3.5, data_h * scale + 2.0))
+    )
     for r in range(1, lot.rows + 1):
         a, b = lot.nodes[f"r{r}c1"], lot.nodes[f"r{r}c{lot.columns}"]
         ax.plot([a.x, b.x], [a.y, b.y], color="#cfd8dc", lw=3, zorder=1)
@@ -48,7 +51,8 @@ def plot_episode(
         offset = -1 if spot.side == "u" else 1  # row 1 is drawn on top (y axis inverted)
         y0 = node.y + offset * (0.12 * lay.row_gap) + (-depth if offset < 0 else 0)
         colour = FREE if spot.id in free_spots else TAKEN
-        edge = TOOK if record.parked_node == spot.node else "white"
+        took = record.parked_node == spot.node and spot.id in free_spots
+        edge = TOOK if took else "white"
         ax.add_patch(
             Rectangle(
                 (node.x - width / 2, y0),
@@ -85,16 +89,18 @@ def plot_episode(
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     if record.outcome == "parked":
+        costs = scenario.context().costs
         title = (
-            f"{record.scenario}: {record.strategy}, cost {record.cost:.1f}"
-            f" (running {record.cost_running:.1f} + walk term {record.cost_terminal:.1f}),"
-            f" oracle {record.oracle_cost:.1f}"
+            f"{record.scenario}: {record.strategy}, J = {record.cost:.2f}"
+            f" = {costs.w_running:g} x {record.cost_running:.2f} (driving)"
+            f" + {costs.w_terminal:g} x {record.cost_terminal:.2f} (walking)"
+            f"\noracle {record.oracle_cost:.2f}, regret {record.regret:.2f}"
         )
     else:
         title = f"{record.scenario}: {record.strategy}, {record.outcome}"
     ax.set_title(title, fontsize=10)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=6, fontsize=8, frameon=False)
-    fig.tight_layout()
+    fig.legend(loc="lower center", ncol=6, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)
