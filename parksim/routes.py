@@ -26,6 +26,7 @@ from parksim.lot import Lot
 INF = math.inf
 
 State = tuple[str, str | None]  # (node, previous node): the previous node fixes the heading
+SEARCH_CACHE_SIZE = 50_000
 
 
 @dataclass(frozen=True)
@@ -44,6 +45,9 @@ class AisleGeometry:
     # for each (node, previous node) state off the aisles' interiors, what the search may do:
     # ("aisle", row, side, exit node, last interior node, cost) or ("move", next node, cost)
     transitions: dict[State, tuple[tuple, ...]] = field(repr=False, default_factory=dict)
+    # searches already done, by (previous node, node, blocked aisles, base cost): a sweep meets
+    # the same states over and over (every episode starts at the entrance)
+    searches: dict[tuple, Reach] = field(repr=False, default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -103,7 +107,10 @@ def geometry(lot: Lot, costs: CostModel) -> AisleGeometry:
 
 @dataclass
 class Reach:
-    """Least running cost from a start to every spot node, and the walks that achieve it."""
+    """Least running cost from a start to every spot node, and the walks that achieve it.
+
+    Shared through the search cache: treat as read-only.
+    """
 
     geo: AisleGeometry
     start: State
@@ -220,9 +227,16 @@ def reach(
     ``blocked`` are the aisles the walk may not enter (those driven in this lap; when ``here`` is
     inside an aisle that aisle too, the rest of it being driven first).
     """
+    key = (prev, here, blocked, base)
+    found = geo.searches.get(key)
+    if found is not None:
+        return found
     result = _reach_fast(geo, prev, here, blocked, base)
     if result.relies_on_invalid_entry():
         result = _reach_tracking_aisles(geo, prev, here, blocked, base)
+    if len(geo.searches) >= SEARCH_CACHE_SIZE:
+        geo.searches.clear()
+    geo.searches[key] = result
     return result
 
 
