@@ -1,0 +1,116 @@
+"""``parksim sweep`` and ``parksim plot``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from parksim.episode import BACKENDS
+
+
+def _plan(args: argparse.Namespace):
+    from parksim.cli import BadInput
+    from parksim.experiments.plan import PlanError, plan_sweep
+
+    try:
+        return plan_sweep(
+            args.scenario,
+            strategies=args.strategies,
+            seeds=args.seeds,
+            occupancies=args.occupancy,
+            backend=args.backend,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            solver=args.solver,
+            batch_size=args.batch,
+        )
+    except PlanError as err:
+        raise BadInput(str(err)) from None
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from parksim.cli import BadInput
+    from parksim.experiments.store import ResultsError
+    from parksim.experiments.summary import format_table, write_summary
+    from parksim.experiments.sweep import run_sweep
+
+    if args.resume and args.overwrite:
+        raise BadInput("--resume and --overwrite: choose one")
+    plan = _plan(args)
+    print(plan.describe(), file=sys.stderr)
+    try:
+        report = run_sweep(plan, args.out, resume=args.resume, overwrite=args.overwrite)
+    except ResultsError as err:
+        raise BadInput(str(err)) from None
+    except KeyboardInterrupt:
+        print(f"parksim: interrupted; every finished episode is in {args.out}: add --resume to"
+              " complete it", file=sys.stderr)
+        return 130
+    if report.dropped_partial:
+        print(f"dropped a partial last line ({report.dropped_partial} bytes) from {args.out}",
+              file=sys.stderr)
+    rate = f", {report.rate:.1f} episodes/s" if report.ran else ""
+    print(
+        f"{report.ran} episodes run in {report.elapsed_s:.1f} s{rate}"
+        + (f", {report.skipped} already in the CSV" if report.skipped else "")
+        + (f", {report.errors} errors (see the error column)" if report.errors else ""),
+        file=sys.stderr,
+    )
+    summary_path, table = write_summary(args.out)
+    print(format_table(table))
+    written = [Path(args.out), summary_path]
+    if not args.no_plot:
+        from parksim.experiments.plots import plot_results
+
+        written += plot_results(args.out)
+    print("wrote " + ", ".join(str(p) for p in written))
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from parksim.cli import BadInput
+    from parksim.experiments.plots import plot_results
+    from parksim.experiments.store import ResultsError
+    from parksim.experiments.summary import format_table, write_summary
+
+    try:
+        paths = plot_results(args.results)
+        summary_path, table = write_summary(args.results)
+    except ResultsError as err:
+        raise BadInput(str(err)) from None
+    if args.table:
+        print(format_table(table))
+    print("wrote " + ", ".join(str(p) for p in [*paths, summary_path]))
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    from parksim.planners import SOLVERS
+
+    sweep = sub.add_parser(
+        "sweep",
+        help="run strategies x occupancies x seeds, write the per-episode CSV, summary, plots",
+        description="Settings not given here come from the scenario's [sweep] section.",
+    )
+    sweep.add_argument("scenario", help="scenario file (.toml)")
+    sweep.add_argument("--strategies", help="comma-separated, e.g. guarded,prudent,oracle")
+    sweep.add_argument("--seeds", help="a count N (0..N-1), A..B (inclusive), or a,b,c")
+    sweep.add_argument("--occupancy", help="occupied fractions, e.g. 0.6,0.8,0.95")
+    sweep.add_argument("--backend", choices=BACKENDS)
+    sweep.add_argument("--workers", type=int, help="local worker processes")
+    sweep.add_argument("--scheduler", metavar="ADDRESS",
+                       help="run on the Dask cluster of this scheduler (e.g. tcp://host:8786)")
+    sweep.add_argument("--solver", choices=SOLVERS, help="game solver (default: the scenario's)")
+    sweep.add_argument("--batch", type=int, help="episodes per task (default: from the size)")
+    sweep.add_argument("--out", required=True, metavar="NAME.csv", help="per-episode CSV")
+    sweep.add_argument("--resume", action="store_true",
+                       help="keep the CSV's rows and run only the episodes it lacks")
+    sweep.add_argument("--overwrite", action="store_true", help="start the CSV again")
+    sweep.add_argument("--no-plot", action="store_true", help="skip the pictures")
+    sweep.set_defaults(func=cmd_sweep)
+
+    plot = sub.add_parser("plot", help="cost and regret pictures (and summary) of a sweep CSV")
+    plot.add_argument("results", help="a sweep's per-episode CSV")
+    plot.add_argument("--table", action="store_true", help="also print the summary table")
+    plot.set_defaults(func=cmd_plot)

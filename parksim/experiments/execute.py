@@ -1,0 +1,209 @@
+"""Where episodes run: a local process pool (the default) or a Dask cluster.
+
+Both take batches of episodes and yield lists of rows as batches finish, in whatever order they
+finish; the sweep keys and sorts them, so results do not depend on the executor.
+
+Faults. An episode that raises is an ``error`` row already (:func:`worker.run_batch`). A worker
+process that dies (SUMO crashes, the OOM killer, ``os._exit``) breaks the whole local pool: every
+batch in flight fails with ``BrokenProcessPool``, and nothing says which episode did it. So the
+pool is rebuilt and the episodes of the failed batches become suspects, rerun one at a time in a
+separate one-process quarantine pool: there a death is attributable, and the episode is recorded
+as an ``error`` row (never retried again). The other episodes go on in the main pool meanwhile.
+On Dask, the scheduler reschedules a dead worker's tasks itself and gives up with
+``KilledWorker`` after a few deaths; a failed batch is split into single episodes the same way.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import sys
+from collections import deque
+from collections.abc import Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import replace
+
+from parksim.experiments.plan import EpisodeTask, SweepPlan
+from parksim.experiments.worker import BatchJob, EpisodeFn, error_result, init_worker, run_batch
+
+WORKER_DIED = "worker process died while running this episode"
+
+
+def batch_size_for(plan: SweepPlan, n_episodes: int) -> int:
+    """Episodes per task: enough to amortise the hand-off, small enough to balance and to lose
+    little when a worker dies. SUMO episodes take seconds, so they go one by one."""
+    if plan.batch_size:
+        return plan.batch_size
+    if plan.backend == "sumo":
+        return 1
+    slots = max(1, plan.workers) * 8
+    return max(1, min(25, -(-n_episodes // slots)))
+
+
+def batches(tasks: Sequence[EpisodeTask], size: int) -> list[tuple[EpisodeTask, ...]]:
+    return [tuple(tasks[i : i + size]) for i in range(0, len(tasks), size)]
+
+
+def make_job(plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None) -> BatchJob:
+    return BatchJob(
+        scenario_content=plan.scenario_content,
+        scenario_source=plan.scenario_path,
+        backend=plan.backend,
+        solver=plan.solver,
+        solver_override=plan.solver_override,
+        tasks=tuple(tasks),
+        episode_fn=episode_fn,
+    )
+
+
+def error_rows(plan: SweepPlan, tasks: Sequence[EpisodeTask], message: str) -> list[dict]:
+    return [
+        error_result(plan.scenario, plan.backend, plan.solver, t, message).row() for t in tasks
+    ]
+
+
+def _mp_context():
+    """forkserver where there is one (workers fork from a clean server with parksim imported:
+    fast to rebuild after a crash, and no state inherited from the sweep's process), else spawn."""
+    if sys.platform != "win32" and "forkserver" in multiprocessing.get_all_start_methods():
+        ctx = multiprocessing.get_context("forkserver")
+        ctx.set_forkserver_preload(["parksim.experiments.worker", "parksim.episode"])
+        return ctx
+    return multiprocessing.get_context("spawn")
+
+
+class LocalPool:
+    """The main pool and the quarantine pool, rebuilt when they break."""
+
+    def __init__(self, plan: SweepPlan):
+        self.plan = plan
+        self.ctx = _mp_context()
+        self.main: ProcessPoolExecutor | None = None
+        self.quarantine: ProcessPoolExecutor | None = None
+        self.main_generation = 0
+        self.quarantine_generation = 0
+
+    def _new(self, workers: int) -> ProcessPoolExecutor:
+        initargs = (self.plan.scenario_content, self.plan.scenario_path, self.plan.occupancies)
+        return ProcessPoolExecutor(
+            max_workers=workers, mp_context=self.ctx, initializer=init_worker, initargs=initargs
+        )
+
+    def submit_main(self, job: BatchJob) -> tuple[Future, int]:
+        if self.main is None:
+            self.main = self._new(self.plan.workers)
+        return self.main.submit(run_batch, job), self.main_generation
+
+    def submit_quarantine(self, job: BatchJob) -> tuple[Future, int]:
+        if self.quarantine is None:
+            self.quarantine = self._new(1)
+        return self.quarantine.submit(run_batch, job), self.quarantine_generation
+
+    def broke(self, which: str, generation: int) -> None:
+        """Drop a broken pool (once per break: later failures of the same pool see a newer one)."""
+        if which == "main" and generation == self.main_generation and self.main is not None:
+            self.main.shutdown(wait=False, cancel_futures=True)
+            self.main, self.main_generation = None, self.main_generation + 1
+        if which == "quarantine" and generation == self.quarantine_generation and self.quarantine:
+            self.quarantine.shutdown(wait=False, cancel_futures=True)
+            self.quarantine = None
+            self.quarantine_generation += 1
+
+    def close(self, wait_for_workers: bool = True) -> None:
+        for pool in (self.main, self.quarantine):
+            if pool is not None:
+                pool.shutdown(wait=wait_for_workers, cancel_futures=True)
+        self.main = self.quarantine = None
+
+
+def run_local(
+    plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None = None
+) -> Iterator[list[dict]]:
+    """Run on a local process pool; yields the rows of each finished batch."""
+    pending = deque(batches(tasks, batch_size_for(plan, len(tasks))))
+    suspects: deque[EpisodeTask] = deque()
+    in_flight: dict[Future, tuple[str, tuple[EpisodeTask, ...], int]] = {}
+    pools = LocalPool(plan)
+    finished = False
+    try:
+        while pending or suspects or in_flight:
+            main_busy = sum(1 for kind, _, _ in in_flight.values() if kind == "main")
+            while pending and main_busy < 2 * plan.workers:  # two per worker: no idle gaps
+                batch = pending.popleft()
+                future, generation = pools.submit_main(make_job(plan, batch, episode_fn))
+                in_flight[future] = ("main", batch, generation)
+                main_busy += 1
+            if suspects and not any(kind == "quarantine" for kind, _, _ in in_flight.values()):
+                suspect = (suspects.popleft(),)
+                future, generation = pools.submit_quarantine(make_job(plan, suspect, episode_fn))
+                in_flight[future] = ("quarantine", suspect, generation)
+            done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
+            for future in done:
+                kind, batch, generation = in_flight.pop(future)
+                try:
+                    rows = future.result()
+                except BrokenProcessPool:
+                    pools.broke(kind, generation)
+                    if kind == "main":
+                        suspects.extend(batch)
+                        continue
+                    rows = error_rows(plan, batch, WORKER_DIED)
+                except Exception as err:  # e.g. the job could not be sent: not the episodes'
+                    rows = error_rows(plan, batch, f"{type(err).__name__}: {err}")
+                yield rows
+        finished = True
+    finally:
+        pools.close(wait_for_workers=finished)
+
+
+def run_dask(
+    plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None = None
+) -> Iterator[list[dict]]:
+    """Run on the Dask cluster at ``plan.scheduler``; yields the rows of each finished batch.
+
+    Workers need parksim importable (installed, or on their path). Start them with
+    ``--nthreads 1`` for SUMO: a worker process holds one simulation at a time anyway.
+    """
+    from distributed import Client, as_completed
+    from distributed.scheduler import KilledWorker
+
+    client = Client(plan.scheduler, set_as_default=False)
+    futures = {}
+    try:
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        size = batch_size_for(replace(plan, workers=workers), len(tasks))
+        for batch in batches(tasks, size):
+            job = make_job(plan, batch, episode_fn)
+            futures[client.submit(run_batch, job, pure=False)] = batch
+        queue = as_completed(list(futures))
+        for future in queue:
+            batch = futures.pop(future)
+            try:
+                rows = future.result()
+            except KilledWorker:
+                if len(batch) > 1:  # find the culprit: one episode per task
+                    for task in batch:
+                        single = client.submit(
+                            run_batch, make_job(plan, (task,), episode_fn), pure=False
+                        )
+                        futures[single] = (task,)
+                        queue.add(single)
+                    continue
+                rows = error_rows(plan, batch, WORKER_DIED + " (Dask: KilledWorker)")
+            except Exception as err:
+                rows = error_rows(plan, batch, f"{type(err).__name__}: {err}")
+            yield rows
+    finally:
+        if futures:
+            client.cancel(list(futures))
+        client.close()
+
+
+def execute(
+    plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None = None
+) -> Iterator[list[dict]]:
+    if not tasks:
+        return iter(())
+    if plan.scheduler:
+        return run_dask(plan, tasks, episode_fn)
+    return run_local(plan, tasks, episode_fn)

@@ -1,0 +1,187 @@
+"""What a sweep runs: the episodes of a scenario's ``[sweep]`` section, with overrides.
+
+An episode is identified by its :class:`EpisodeKey` (strategy, occupancy, seed, backend,
+solver): the key the CSV is resumed by. ``occupancy`` is the swept (nominal) occupied fraction,
+which is what a sweep's rows record in their ``occupancy`` column; the realised fraction at entry
+is ``1 - free_at_entry / n_spots``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import NamedTuple
+
+from parksim.episode import BACKENDS
+from parksim.planners import SOLVERS, check_solver, check_strategy
+from parksim.scenario import Scenario, load_scenario, parse_seeds
+
+GAME_STRATEGIES = ("guarded", "secure")  # the strategies whose rows name a solver
+
+
+class PlanError(ValueError):
+    """A sweep that cannot be run as asked (the message says which setting and why)."""
+
+
+class EpisodeKey(NamedTuple):
+    strategy: str
+    occupancy: float
+    seed: int
+    backend: str
+    solver: str
+
+
+class EpisodeTask(NamedTuple):
+    strategy: str
+    occupancy: float
+    seed: int
+
+
+def occupancy_key(value: float | str) -> float:
+    """Occupied fractions compare by value, to 9 decimals (so '0.85' read back is 0.85)."""
+    return round(float(value), 9)
+
+
+def key_solver(strategy: str, solver: str) -> str:
+    """The solver a row names: the game strategies' solver, empty for the others."""
+    return solver if strategy in GAME_STRATEGIES else ""
+
+
+@dataclass(frozen=True)
+class SweepPlan:
+    """Everything a sweep needs; built by :func:`plan_sweep`."""
+
+    scenario_path: str
+    scenario_content: bytes  # the scenario file as read: workers parse it, hash and all
+    scenario: Scenario
+    strategies: tuple[str, ...]
+    seeds: tuple[int, ...]
+    occupancies: tuple[float, ...]
+    backend: str
+    solver: str  # the game solver in effect (the scenario's unless overridden)
+    solver_override: str | None  # what run_episode is given
+    workers: int
+    scheduler: str | None = None
+    batch_size: int | None = None  # episodes per task; None chooses one from the sweep's size
+
+    def tasks(self) -> list[EpisodeTask]:
+        """Every episode, strategy-major: the order the final CSV is sorted in."""
+        return [
+            EpisodeTask(s, occ, seed)
+            for s in self.strategies
+            for occ in self.occupancies
+            for seed in self.seeds
+        ]
+
+    def key(self, task: EpisodeTask) -> EpisodeKey:
+        return EpisodeKey(
+            task.strategy,
+            occupancy_key(task.occupancy),
+            int(task.seed),
+            self.backend,
+            key_solver(task.strategy, self.solver),
+        )
+
+    @property
+    def scenario_hash(self) -> str:
+        return self.scenario.digest[:16]
+
+    def describe(self) -> str:
+        where = f"Dask scheduler {self.scheduler}" if self.scheduler else f"{self.workers} worker(s)"
+        return (
+            f"{self.scenario.name}: {len(self.strategies)} strategies x {len(self.occupancies)}"
+            f" occupancies x {len(self.seeds)} seeds = {len(self.tasks())} episodes on the"
+            f" {self.backend} backend (solver {self.solver}), {where}"
+        )
+
+
+def _unique(items: Sequence) -> tuple:
+    return tuple(dict.fromkeys(items))
+
+
+def parse_occupancies(text: str | Sequence[float]) -> tuple[float, ...]:
+    """'0.6,0.8,0.95' (or a sequence) -> occupied fractions in [0, 1]."""
+    if isinstance(text, str):
+        parts = [p.strip() for p in text.split(",") if p.strip()]
+        try:
+            values = [float(p) for p in parts]
+        except ValueError:
+            raise PlanError(
+                f"--occupancy: expected occupied fractions like 0.6,0.8,0.95, got {text!r}"
+            ) from None
+    else:
+        values = [float(v) for v in text]
+    if not values:
+        raise PlanError("--occupancy: expected at least one occupied fraction")
+    for v in values:
+        if not (math.isfinite(v) and 0.0 <= v <= 1.0):
+            raise PlanError(f"--occupancy: expected fractions in [0, 1], got {v:g}")
+    return _unique(values)
+
+
+def sumo_available() -> bool:
+    try:
+        import parksim.sumo.episode  # noqa: F401
+    except ModuleNotFoundError:
+        return False
+    return True
+
+
+def plan_sweep(
+    scenario_path: str | Path,
+    strategies: Sequence[str] | str | None = None,
+    seeds: str | int | None = None,
+    occupancies: Sequence[float] | str | None = None,
+    backend: str | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    solver: str | None = None,
+    batch_size: int | None = None,
+) -> SweepPlan:
+    """The scenario's ``[sweep]`` section, each setting overridden when given."""
+    scenario = load_scenario(scenario_path)
+    content = Path(scenario_path).read_bytes()
+    spec = scenario.sweep
+    if isinstance(strategies, str):
+        strategies = [s.strip() for s in strategies.split(",") if s.strip()]
+    strategies = _unique(strategies or spec.strategies)
+    if not strategies:
+        raise PlanError("--strategies: expected at least one strategy")
+    backend = backend or spec.backend
+    if backend not in BACKENDS:
+        raise PlanError(f"--backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
+    if backend == "sumo" and not sumo_available():
+        raise PlanError("--backend sumo: the SUMO backend (parksim.sumo) is not installed here")
+    for name in strategies:
+        check_strategy(name, allow_sumo=backend == "sumo")
+    try:
+        seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))
+    except ValueError as err:
+        raise PlanError(f"--seeds: {err}") from None
+    occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
+    if solver is not None:
+        check_solver(solver)
+    workers = spec.workers if workers is None else workers
+    if workers < 1:
+        raise PlanError(f"--workers: expected at least 1, got {workers}")
+    if batch_size is not None and batch_size < 1:
+        raise PlanError(f"--batch: expected at least 1, got {batch_size}")
+    return SweepPlan(
+        scenario_path=str(scenario_path),
+        scenario_content=content,
+        scenario=scenario,
+        strategies=strategies,
+        seeds=seed_list,
+        occupancies=occ,
+        backend=backend,
+        solver=solver or scenario.planner.solver,
+        solver_override=solver,
+        workers=workers,
+        scheduler=scheduler or None,
+        batch_size=batch_size,
+    )
+
+
+__all__ = ["SOLVERS", "EpisodeKey", "EpisodeTask", "PlanError", "SweepPlan", "plan_sweep"]

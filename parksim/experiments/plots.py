@@ -1,0 +1,129 @@
+"""Pictures of a sweep, next to its CSV.
+
+- ``NAME.distributions.png``: cost (top) and regret (bottom) of every parked episode, one box per
+  strategy, one column per occupancy. Boxes span the quartiles, whiskers 1.5 IQR, dots outliers,
+  the white diamond is the mean.
+- ``NAME.occupancy.png``: mean regret against occupancy, one line per strategy, bars the 95%
+  t-interval (left); the share of episodes that parked (right).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from parksim.experiments.store import read_results  # noqa: E402
+from parksim.experiments.summary import summarise  # noqa: E402
+
+
+def plot_paths(results: str | Path) -> dict[str, Path]:
+    results = Path(results)
+    return {
+        "distributions": results.with_name(results.stem + ".distributions.png"),
+        "occupancy": results.with_name(results.stem + ".occupancy.png"),
+    }
+
+
+def _label(frame: pd.DataFrame) -> str:
+    names = sorted(set(frame["scenario"]))
+    backends = sorted(set(frame["backend"]))
+    seeds = frame["seed"].nunique()
+    return f"{', '.join(names)} ({', '.join(backends)} backend, {seeds} seeds per cell)"
+
+
+def _strategy_names(frame: pd.DataFrame) -> list[tuple[str, str]]:
+    """(strategy, solver) pairs in the order the CSV holds them."""
+    return list(dict.fromkeys(zip(frame["strategy"], frame["solver"], strict=True)))
+
+
+def _name(strategy: str, solver: str, with_solver: bool) -> str:
+    return f"{strategy} [{solver}]" if with_solver and solver else strategy
+
+
+def plot_distributions(frame: pd.DataFrame, out: Path) -> Path:
+    parked = frame[frame["outcome"] == "parked"]
+    strategies = _strategy_names(frame)
+    with_solver = len({s for s, _ in strategies}) < len(strategies)
+    occupancies = sorted(frame["occupancy"].unique())
+    fig, axes = plt.subplots(2, len(occupancies), figsize=(max(6.0, 4.2 * len(occupancies)), 8),
+                             sharey="row", squeeze=False)
+    for col, occ in enumerate(occupancies):
+        here = parked[parked["occupancy"] == occ]
+        for row, metric in enumerate(("cost", "regret")):
+            ax = axes[row][col]
+            data = [
+                here[(here["strategy"] == s) & (here["solver"] == v)][metric].dropna().to_numpy()
+                for s, v in strategies
+            ]
+            positions = [i for i, d in enumerate(data) if len(d)]
+            if positions:
+                ax.boxplot([data[i] for i in positions], positions=positions, widths=0.6,
+                           showmeans=True, meanprops=dict(marker="D", markerfacecolor="white",
+                                                          markeredgecolor="black", markersize=5),
+                           flierprops=dict(marker=".", markersize=4, alpha=0.5))
+            ax.set_xticks(range(len(strategies)))
+            ax.set_xticklabels([_name(s, v, with_solver) for s, v in strategies], rotation=35,
+                               ha="right")
+            ax.set_xlim(-0.6, len(strategies) - 0.4)
+            ax.grid(axis="y", alpha=0.3)
+            if row == 0:
+                ax.set_title(f"occupancy {occ:g}")
+            if col == 0:
+                ax.set_ylabel("cost J (parked episodes)" if metric == "cost"
+                              else "regret = cost - oracle cost")
+    fig.suptitle(f"Cost and regret per strategy: {_label(frame)}")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plot_occupancy(frame: pd.DataFrame, out: Path) -> Path:
+    table = summarise(frame)
+    pairs = list(dict.fromkeys(zip(table["strategy"], table["solver"], strict=True)))
+    with_solver = len({s for s, _ in pairs}) < len(pairs)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5))
+    span = max(table["occupancy"].max() - table["occupancy"].min(), 0.05)
+    offsets = {p: (i - (len(pairs) - 1) / 2) * span * 0.006 for i, p in enumerate(pairs)}
+    for strategy, solver in pairs:
+        rows = table[(table["strategy"] == strategy) & (table["solver"] == solver)]
+        x = rows["occupancy"] + offsets[(strategy, solver)]  # a nudge, so bars do not overlap
+        mean, lo, hi = rows["regret_mean"], rows["regret_lo"], rows["regret_hi"]
+        err = [(mean - lo).fillna(0).clip(lower=0), (hi - mean).fillna(0).clip(lower=0)]
+        label = _name(strategy, solver, with_solver)
+        left.errorbar(x, mean, yerr=err, marker="o", capsize=3, label=label)
+        right.plot(rows["occupancy"], 100 * rows["parked_share"], marker="o", label=label)
+    left.set_xlabel("occupied fraction")
+    left.set_ylabel("mean regret (95% t-interval)")
+    left.set_title("Regret against occupancy")
+    left.grid(alpha=0.3)
+    left.legend(fontsize=8)
+    right.set_xlabel("occupied fraction")
+    right.set_ylabel("episodes parked (%)")
+    right.set_title("Share parked")
+    lowest = table["parked_share"].min()
+    right.set_ylim(min(95.0, 100 * lowest - 5) if math.isfinite(lowest) else 0, 100.5)
+    right.grid(alpha=0.3)
+    fig.suptitle(_label(frame))
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plot_results(results: str | Path) -> list[Path]:
+    """Write the sweep's pictures next to its CSV; returns their paths."""
+    frame = read_results(results)
+    paths = plot_paths(results)
+    if frame.empty:
+        return []
+    return [
+        plot_distributions(frame, paths["distributions"]),
+        plot_occupancy(frame, paths["occupancy"]),
+    ]

@@ -1,0 +1,194 @@
+"""The per-episode CSV of a sweep: appended as episodes finish, resumed, sorted at the end.
+
+Every row is one physical line (messages are flattened to one line), and each batch of rows is
+written with one ``write`` call, then flushed and fsynced: a killed sweep leaves whole lines, at
+worst followed by one partial line, which resuming drops. Rows are keyed by
+:class:`~parksim.experiments.plan.EpisodeKey`; resuming skips every key the file holds.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import pandas as pd
+
+from parksim.experiments.plan import EpisodeKey, occupancy_key
+from parksim.record import COLUMNS
+
+HEADER = ",".join(COLUMNS) + "\n"
+STRING_COLUMNS = (
+    "scenario", "backend", "strategy", "solver", "outcome", "parked_node", "error", "path",
+    "parksim_version", "sumo_version", "scenario_hash",
+)
+# Wall-clock measurements: the only columns that differ between two runs of the same episode.
+TIMING_COLUMNS = ("planner_ms_mean", "planner_ms_max")
+DETERMINISTIC_COLUMNS = tuple(c for c in COLUMNS if c not in TIMING_COLUMNS)
+
+_I = {name: i for i, name in enumerate(COLUMNS)}
+
+
+class ResultsError(ValueError):
+    """A results file that cannot be used as asked (the message says why)."""
+
+
+def format_value(value) -> str:
+    if isinstance(value, bool):
+        return "True" if value else "False"
+    if isinstance(value, float):
+        return "" if math.isnan(value) else repr(value)
+    return str(value)
+
+
+def row_line(row: dict) -> str:
+    """One row as one CSV line (newline-terminated)."""
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerow(format_value(row[c]) for c in COLUMNS)
+    return buffer.getvalue()
+
+
+def line_key(fields: Sequence[str]) -> EpisodeKey:
+    return EpisodeKey(
+        fields[_I["strategy"]],
+        occupancy_key(fields[_I["occupancy"]]),
+        int(fields[_I["seed"]]),
+        fields[_I["backend"]],
+        fields[_I["solver"]],
+    )
+
+
+def _parse_lines(text: str) -> list[list[str]]:
+    return list(csv.reader(io.StringIO(text)))
+
+
+class ResultsFile:
+    """An open sweep CSV: its existing rows' keys, and an append handle."""
+
+    def __init__(self, path: str | Path, scenario_hash: str, resume: bool, overwrite: bool = False):
+        self.path = Path(path)
+        self.scenario_hash = scenario_hash
+        self.keys: set[EpisodeKey] = set()
+        self.dropped_partial = 0  # bytes of a trailing partial line dropped on resume
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        exists = self.path.exists() and self.path.stat().st_size > 0
+        if exists and not resume and not overwrite:
+            raise ResultsError(
+                f"{self.path}: already exists; add --resume to complete it, or --overwrite to"
+                " start again"
+            )
+        if exists and resume:
+            self._load()
+        else:
+            with open(self.path, "w", encoding="utf-8", newline="") as f:
+                f.write(HEADER)
+                f.flush()
+                os.fsync(f.fileno())
+        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND)
+
+    def _load(self) -> None:
+        data = self.path.read_bytes()
+        if not data.endswith(b"\n"):
+            keep = data.rfind(b"\n") + 1
+            self.dropped_partial = len(data) - keep
+            with open(self.path, "r+b") as f:
+                f.truncate(keep)
+                f.flush()
+                os.fsync(f.fileno())
+            data = data[:keep]
+        text = data.decode("utf-8")
+        if not text:
+            with open(self.path, "w", encoding="utf-8", newline="") as f:
+                f.write(HEADER)
+            return
+        rows = _parse_lines(text)
+        if tuple(rows[0]) != COLUMNS:
+            raise ResultsError(
+                f"{self.path}: not a parksim sweep CSV of this version (its header differs from"
+                " the episode record's columns); write to a new --out"
+            )
+        hashes = {r[_I["scenario_hash"]] for r in rows[1:]}
+        other = hashes - {self.scenario_hash}
+        if other:
+            raise ResultsError(
+                f"{self.path}: its rows were written for scenario hash {sorted(other)[0]}, but"
+                f" the scenario now hashes to {self.scenario_hash}: the scenario changed since;"
+                " refusing to mix the two (write to a new --out)"
+            )
+        for fields in rows[1:]:
+            if len(fields) != len(COLUMNS):
+                raise ResultsError(f"{self.path}: a row has {len(fields)} fields, expected"
+                                   f" {len(COLUMNS)}")
+            self.keys.add(line_key(fields))
+
+    def append(self, rows: Iterable[dict]) -> int:
+        """Write whole lines in one call, then flush to disk. Returns the rows written."""
+        rows = list(rows)
+        if not rows:
+            return 0
+        data = "".join(row_line(r) for r in rows).encode("utf-8")
+        view = memoryview(data)
+        while view:  # a regular file takes it all at once; loop only for a short write
+            written = os.write(self._fd, view)
+            view = view[written:]
+        os.fsync(self._fd)
+        for r in rows:
+            self.keys.add(line_key([format_value(r[c]) for c in COLUMNS]))
+        return len(rows)
+
+    def close(self) -> None:
+        if self._fd >= 0:
+            os.close(self._fd)
+            self._fd = -1
+
+    def __enter__(self) -> ResultsFile:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
+    """Rewrite the CSV sorted by key (strategies in the given order first), atomically.
+
+    Lines are kept byte for byte; only their order changes. A kill during the rewrite leaves the
+    unsorted file, which is as good.
+    """
+    path = Path(path)
+    text = path.read_text(encoding="utf-8")
+    lines = text.splitlines(keepends=True)
+    if not lines:
+        return
+    header, body = lines[0], lines[1:]
+    rank = {s: i for i, s in enumerate(strategy_order)}
+
+    def order(line: str):
+        k = line_key(next(csv.reader([line])))
+        return (rank.get(k.strategy, len(rank)), k.strategy, k.backend, k.solver, k.occupancy,
+                k.seed)
+
+    body.sort(key=order)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", encoding="utf-8", newline="") as f:
+        f.write(header + "".join(body))
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_results(path: str | Path) -> pd.DataFrame:
+    """A sweep CSV as a DataFrame: text columns as strings ('' when empty), the rest numbers."""
+    path = Path(path)
+    if not path.is_file():
+        raise ResultsError(f"{path}: no such results file")
+    frame = pd.read_csv(path, dtype={c: str for c in STRING_COLUMNS}, keep_default_na=False,
+                        na_values={c: [""] for c in COLUMNS if c not in STRING_COLUMNS})
+    missing = [c for c in COLUMNS if c not in frame.columns]
+    if missing:
+        raise ResultsError(f"{path}: not a parksim sweep CSV (missing {', '.join(missing)})")
+    if frame["approximate"].dtype != bool:
+        frame["approximate"] = frame["approximate"].astype(str).eq("True")
+    return frame

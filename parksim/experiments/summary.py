@@ -1,0 +1,169 @@
+"""Summary of a sweep: per strategy and occupancy, means with 95% intervals.
+
+Intervals: Student-t intervals for means (``mean +- t(0.975, n-1) * sd / sqrt(n)``); the share
+parked uses the Wilson score interval (a t-interval on a 0/1 share collapses at 0% and 100%).
+The paired difference of cost against prudent is the t-interval of the per-seed differences
+(same scenario, occupancy and seed; both episodes parked).
+
+Which episodes count: error rows are left out of everything (and counted). cost, regret and
+walk_m exist for parked episodes only; drive_m and search_time_s cover every episode that ran.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from statistics import NormalDist
+
+import numpy as np
+import pandas as pd
+
+from parksim.experiments.store import read_results
+
+BASELINE = "prudent"
+METRICS = ("cost", "regret", "drive_m", "walk_m", "search_time_s")
+GROUP = ["backend", "strategy", "solver", "occupancy"]
+LEVEL = 0.95
+
+
+# t(0.975, df) for df = 1..30, to 6 decimals (standard tables).
+_T975 = (
+    12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004, 2.262157,
+    2.228139, 2.200985, 2.178813, 2.160369, 2.144787, 2.131450, 2.119905, 2.109816, 2.100922,
+    2.093024, 2.085963, 2.079614, 2.073873, 2.068658, 2.063899, 2.059539, 2.055529, 2.051831,
+    2.048407, 2.045230, 2.042272,
+)
+
+
+def t_quantile(p: float, df: int) -> float:
+    """Quantile of Student's t. The 0.975 quantile up to 30 degrees of freedom comes from the
+    table; otherwise the Cornish-Fisher expansion about the normal quantile (Abramowitz & Stegun
+    26.7.5), whose error is below 1e-7 from 30 degrees of freedom on."""
+    if df < 1:
+        return math.nan
+    if df <= len(_T975) and math.isclose(p, 0.975):
+        return _T975[df - 1]
+    if df == 1:
+        return math.tan(math.pi * (p - 0.5))
+    if df == 2:
+        return (2 * p - 1) / math.sqrt(2 * p * (1 - p))
+    z = NormalDist().inv_cdf(p)
+    g1 = (z**3 + z) / 4
+    g2 = (5 * z**5 + 16 * z**3 + 3 * z) / 96
+    g3 = (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / 384
+    g4 = (79 * z**9 + 776 * z**7 + 1482 * z**5 - 1920 * z**3 - 945 * z) / 92160
+    return z + g1 / df + g2 / df**2 + g3 / df**3 + g4 / df**4
+
+
+def t_interval(values) -> tuple[float, float, float, int]:
+    """(mean, low, high, n) of the finite values; the interval is NaN below two values."""
+    x = np.asarray(values, dtype=float)
+    x = x[np.isfinite(x)]
+    n = len(x)
+    if n == 0:
+        return math.nan, math.nan, math.nan, 0
+    mean = float(x.mean())
+    if n < 2:
+        return mean, math.nan, math.nan, n
+    half = t_quantile(0.5 + LEVEL / 2, n - 1) * float(x.std(ddof=1)) / math.sqrt(n)
+    return mean, mean - half, mean + half, n
+
+
+def wilson_interval(successes: int, n: int) -> tuple[float, float, float]:
+    """(share, low, high): the Wilson score interval of a binomial share."""
+    if n == 0:
+        return math.nan, math.nan, math.nan
+    z = NormalDist().inv_cdf(0.5 + LEVEL / 2)
+    share = successes / n
+    centre = (share + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(share * (1 - share) / n + z * z / (4 * n * n))
+    return share, max(0.0, centre - half), min(1.0, centre + half)
+
+
+def summarise(frame: pd.DataFrame) -> pd.DataFrame:
+    """One row per (backend, strategy, solver, occupancy), in the order strategies appear."""
+    order = list(dict.fromkeys(frame["strategy"]))
+    ran = frame[frame["outcome"] != "error"]
+    parked = ran[ran["outcome"] == "parked"]
+    baseline = parked[parked["strategy"] == BASELINE].set_index(["backend", "occupancy", "seed"])
+    out = []
+    for (backend, strategy, solver, occupancy), group in frame.groupby(GROUP, sort=False):
+        ok = group[group["outcome"] != "error"]
+        row = dict(backend=backend, strategy=strategy, solver=solver, occupancy=occupancy,
+                   episodes=len(group), errors=int((group["outcome"] == "error").sum()))
+        share, lo, hi = wilson_interval(int((ok["outcome"] == "parked").sum()), len(ok))
+        row.update(parked_share=share, parked_lo=lo, parked_hi=hi)
+        for metric in METRICS:
+            source = ok[ok["outcome"] == "parked"] if metric in ("cost", "regret", "walk_m") else ok
+            mean, lo, hi, n = t_interval(source[metric])
+            row.update({f"{metric}_mean": mean, f"{metric}_lo": lo, f"{metric}_hi": hi})
+        mine = ok[ok["outcome"] == "parked"].set_index(["backend", "occupancy", "seed"])["cost"]
+        if strategy != BASELINE and not baseline.empty:
+            diff = (mine - baseline["cost"]).dropna()
+            mean, lo, hi, n = t_interval(diff)
+        elif strategy == BASELINE:
+            mean, lo, hi, n = 0.0, 0.0, 0.0, len(mine)
+        else:
+            mean, lo, hi, n = math.nan, math.nan, math.nan, 0
+        row.update(cost_vs_prudent_mean=mean, cost_vs_prudent_lo=lo, cost_vs_prudent_hi=hi,
+                   pairs=n)
+        out.append(row)
+    table = pd.DataFrame(out)
+    if table.empty:
+        return table
+    table["_rank"] = table["strategy"].map({s: i for i, s in enumerate(order)})
+    table = table.sort_values(["backend", "_rank", "solver", "occupancy"], kind="stable")
+    return table.drop(columns="_rank").reset_index(drop=True)
+
+
+def summary_path(results: str | Path) -> Path:
+    results = Path(results)
+    return results.with_name(results.stem + ".summary.csv")
+
+
+def write_summary(results: str | Path) -> tuple[Path, pd.DataFrame]:
+    table = summarise(read_results(results))
+    path = summary_path(results)
+    table.to_csv(path, index=False, float_format="%.6g")
+    return path, table
+
+
+def _pm(mean: float, lo: float, hi: float, digits: int = 1) -> str:
+    if not math.isfinite(mean):
+        return "-"
+    if not math.isfinite(lo):
+        return f"{mean:.{digits}f}"
+    return f"{mean:.{digits}f} ± {(hi - lo) / 2:.{digits}f}"
+
+
+def format_table(table: pd.DataFrame) -> str:
+    """The summary as text: mean ± half-width of the 95% interval."""
+    if table.empty:
+        return "(no episodes)"
+    several = {c: table[c].nunique() > 1 for c in ("backend", "solver")}
+    heads = ["strategy", "occupancy", "n", "parked", "cost", "regret", "drive_m", "walk_m",
+             "search_s", "cost - prudent"]
+    lines = []
+    for _, r in table.iterrows():
+        name = r["strategy"] + (f" [{r['solver']}]" if several["solver"] and r["solver"] else "")
+        name = (f"{r['backend']}:" if several["backend"] else "") + name
+        parked = "-" if not math.isfinite(r["parked_share"]) else f"{100 * r['parked_share']:.0f}%"
+        n = f"{r['episodes'] - r['errors']}" + (f" ({r['errors']} err)" if r["errors"] else "")
+        lines.append([
+            name, f"{r['occupancy']:g}", n, parked,
+            _pm(r["cost_mean"], r["cost_lo"], r["cost_hi"]),
+            _pm(r["regret_mean"], r["regret_lo"], r["regret_hi"]),
+            _pm(r["drive_m_mean"], r["drive_m_lo"], r["drive_m_hi"]),
+            _pm(r["walk_m_mean"], r["walk_m_lo"], r["walk_m_hi"]),
+            _pm(r["search_time_s_mean"], r["search_time_s_lo"], r["search_time_s_hi"]),
+            "baseline" if r["strategy"] == BASELINE else _pm(
+                r["cost_vs_prudent_mean"], r["cost_vs_prudent_lo"], r["cost_vs_prudent_hi"]),
+        ])
+    widths = [max(len(h), *(len(line[i]) for line in lines)) for i, h in enumerate(heads)]
+    def fmt(cells):
+        return "  ".join(c.ljust(w) if i < 2 else c.rjust(w) for i, (c, w) in
+                         enumerate(zip(cells, widths, strict=True))).rstrip()
+    text = [fmt(heads), fmt(["-" * w for w in widths])] + [fmt(line) for line in lines]
+    text.append("mean ± half-width of the 95% t-interval; parked: share of episodes (Wilson"
+                " interval in the summary CSV); cost - prudent: paired by seed.")
+    return "\n".join(text)

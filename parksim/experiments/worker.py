@@ -1,0 +1,178 @@
+"""What runs in a worker process: a batch of episodes, each turned into a CSV row.
+
+An episode that raises becomes an ``error`` row here; one that kills its process cannot, and
+the executor records it instead (:mod:`parksim.experiments.execute`). Workers hold one
+simulation at a time (libsumo allows one per process): a process-wide lock serialises batches
+even on a Dask worker that runs several threads.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import threading
+import time
+import tomllib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from parksim import __version__
+from parksim.experiments.plan import EpisodeTask, key_solver
+from parksim.occupancy import free_spot_count
+from parksim.record import EpisodeResult
+from parksim.scenario import Scenario, parse_scenario
+
+EpisodeFn = Callable[..., EpisodeResult]
+
+_SCENARIOS: dict[str, Scenario] = {}
+_ONE_SIMULATION = threading.Lock()
+MAX_ERROR_CHARS = 500
+
+
+@dataclass(frozen=True)
+class BatchJob:
+    """A batch of episodes of one sweep: all a worker needs, picklable."""
+
+    scenario_content: bytes
+    scenario_source: str
+    backend: str
+    solver: str  # the solver in effect (for the rows' key)
+    solver_override: str | None  # what run_episode is given
+    tasks: tuple[EpisodeTask, ...]
+    episode_fn: EpisodeFn | None = None  # None: parksim.episode.run_episode
+
+
+def scenario_from_bytes(content: bytes, source: str) -> Scenario:
+    """Parse a scenario file's bytes exactly as :func:`parksim.scenario.load_scenario` does."""
+    digest = hashlib.sha256(content).hexdigest()
+    if digest not in _SCENARIOS:
+        data = tomllib.loads(content.decode("utf-8"))
+        _SCENARIOS[digest] = parse_scenario(data, source, digest)
+    return _SCENARIOS[digest]
+
+
+def one_line(text: str) -> str:
+    """A message fit for one CSV line: no line breaks, bounded length."""
+    flat = " | ".join(part.strip() for part in str(text).splitlines() if part.strip())
+    return flat if len(flat) <= MAX_ERROR_CHARS else flat[: MAX_ERROR_CHARS - 3] + "..."
+
+
+_SUMO_VERSION: str | None = None
+
+
+def sumo_version() -> str:
+    """The running SUMO library's version (libsumo.getVersion() -> (api, 'SUMO 1.28.0'))."""
+    global _SUMO_VERSION
+    if _SUMO_VERSION is None:
+        try:
+            import libsumo
+
+            _SUMO_VERSION = libsumo.getVersion()[1].removeprefix("SUMO ").strip()
+        except Exception:  # no libsumo here: fall back to the wheel's metadata
+            try:
+                import sumolib.version
+
+                _SUMO_VERSION = sumolib.version.fromVersionHeader().removeprefix("v")
+            except Exception:
+                _SUMO_VERSION = ""
+    return _SUMO_VERSION
+
+
+def error_result(
+    scenario: Scenario, backend: str, solver: str, task: EpisodeTask, message: str
+) -> EpisodeResult:
+    """The row of an episode that did not reach an outcome."""
+    sized = scenario.with_occupancy(task.occupancy)
+    lot = sized.lot()
+    return EpisodeResult(
+        scenario=scenario.name,
+        backend=backend,
+        strategy=task.strategy,
+        seed=int(task.seed),
+        n_spots=lot.n_spots,
+        free_at_entry=free_spot_count(lot, sized.occupancy),
+        outcome="error",
+        solver=key_solver(task.strategy, solver),
+        occupancy=float(task.occupancy),
+        error=one_line(message),
+        parksim_version=__version__,
+        sumo_version=sumo_version() if backend == "sumo" else "",
+        scenario_hash=scenario.digest[:16],
+    )
+
+
+def keyed_row(result: EpisodeResult, job: BatchJob, task: EpisodeTask) -> dict:
+    """The CSV row, with the sweep's key columns: the nominal occupancy, the key's solver."""
+    result.occupancy = float(task.occupancy)
+    result.solver = key_solver(task.strategy, job.solver)
+    if job.backend == "sumo" and not result.sumo_version:
+        result.sumo_version = sumo_version()
+    if job.backend == "graph":
+        result.sumo_version = ""
+    return result.row()
+
+
+def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
+    episode_fn = job.episode_fn
+    if episode_fn is None:
+        from parksim.episode import run_episode as episode_fn
+    try:
+        result = episode_fn(
+            scenario.with_occupancy(task.occupancy),
+            task.strategy,
+            int(task.seed),
+            job.backend,
+            job.solver_override,
+        )
+        if (result.strategy, int(result.seed), result.backend) != (
+            task.strategy,
+            int(task.seed),
+            job.backend,
+        ):
+            raise RuntimeError(
+                f"episode returned the row of {result.strategy}/{result.seed}/{result.backend}"
+            )
+    except Exception as err:  # the episode's fault, not the sweep's: record it and go on
+        result = error_result(
+            scenario, job.backend, job.solver, task, f"{type(err).__name__}: {err}"
+        )
+    return keyed_row(result, job, task)
+
+
+def run_batch(job: BatchJob) -> list[dict]:
+    """Run a batch of episodes in this process, one at a time; one row per episode."""
+    with _ONE_SIMULATION:
+        scenario = scenario_from_bytes(job.scenario_content, job.scenario_source)
+        return [run_task(job, scenario, task) for task in job.tasks]
+
+
+def watch_parent(interval_s: float = 1.0) -> None:
+    """Pool initializer: exit when the process that started this one is gone.
+
+    A pool's workers block on their task queue forever if the sweep is killed (SIGKILL gives it
+    no chance to stop them); this makes them follow it.
+    """
+    parent = os.getppid()
+
+    def watch() -> None:
+        while True:
+            time.sleep(interval_s)
+            if os.getppid() != parent:
+                os._exit(0)
+
+    threading.Thread(target=watch, name="parksim-parent-watch", daemon=True).start()
+
+
+def warm_up(scenario_content: bytes, source: str, occupancies: Sequence[float]) -> None:
+    """Pool initializer work: parse the scenario and build its lot once per process."""
+    scenario = scenario_from_bytes(scenario_content, source)
+    for occ in occupancies:
+        scenario.with_occupancy(occ).context()
+
+
+def init_worker(scenario_content: bytes, source: str, occupancies: Sequence[float]) -> None:
+    watch_parent()
+    try:
+        warm_up(scenario_content, source, occupancies)
+    except Exception:  # a broken scenario shows up as error rows, with its message
+        pass
