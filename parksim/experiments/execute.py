@@ -175,7 +175,7 @@ def run_dask(
         for batch in batches(tasks, size):
             job = make_job(plan, batch, episode_fn)
             futures[client.submit(run_batch, job, pure=False)] = batch
-        queue = as_completed(list(futures))
+        queue = as_completed(list(futures), loop=client.loop)
         for future in queue:
             batch = futures.pop(future)
             try:

@@ -1,0 +1,127 @@
+"""A sweep's CSV: one sane row per episode, resumable, the same on every executor."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from sweep_support import lines_of, rows_of
+
+from parksim.cli import main
+from parksim.experiments import plan_sweep, run_sweep
+from parksim.experiments.store import read_results
+from parksim.record import COLUMNS, OUTCOMES
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_one_row_per_episode_with_sane_values(small_scenario, tmp_path):
+    plan = plan_sweep(small_scenario)
+    out = tmp_path / "sweep.csv"
+    report = run_sweep(plan, out)
+    assert report.ran == report.planned == 8 * 3 * 6 and report.errors == 0
+    assert lines_of(out)[0] == ",".join(COLUMNS)
+    frame = read_results(out)
+    assert tuple(frame.columns) == COLUMNS
+    assert len(frame) == report.planned
+    keys = frame[["strategy", "occupancy", "seed"]]
+    assert not keys.duplicated().any()
+    assert set(map(tuple, keys.itertuples(index=False))) == {
+        (s, o, seed) for s in plan.strategies for o in plan.occupancies for seed in plan.seeds
+    }
+    assert set(frame["outcome"]) <= set(OUTCOMES) - {"error"}
+    assert (frame["drive_m"] >= 0).all()
+    parked = frame[frame["outcome"] == "parked"]
+    assert len(parked) > 0
+    assert (parked["cost"] >= parked["oracle_cost"] - 1e-9).all()
+    assert (parked["regret"] >= -1e-9).all()
+    assert (frame["scenario_hash"] == plan.scenario_hash).all()
+    assert (frame["parksim_version"] != "").all()
+    assert (frame["sumo_version"] == "").all()  # graph backend: no SUMO involved
+    # paired: every strategy saw the same number of free spots for the same seed and occupancy
+    free = frame.groupby(["occupancy", "seed"])["free_at_entry"].nunique()
+    assert (free == 1).all()
+    # the game strategies name their solver, the others none
+    assert set(frame[frame["strategy"].isin(["guarded", "secure"])]["solver"]) == {"exact"}
+    assert set(frame[~frame["strategy"].isin(["guarded", "secure"])]["solver"]) == {""}
+    assert all(math.isclose(o, round(o, 9)) for o in frame["occupancy"])
+
+
+def test_resume_adds_nothing(small_scenario, tmp_path):
+    plan = plan_sweep(small_scenario, strategies="guarded,prudent,oracle", seeds="0..3")
+    out = tmp_path / "sweep.csv"
+    run_sweep(plan, out)
+    before = out.read_bytes()
+    again = run_sweep(plan, out, resume=True)
+    assert again.ran == 0 and again.skipped == again.planned
+    assert out.read_bytes() == before
+
+
+def test_resume_runs_only_what_is_missing(small_scenario, tmp_path):
+    out = tmp_path / "sweep.csv"
+    run_sweep(plan_sweep(small_scenario, strategies="prudent,oracle", seeds="0..2"), out)
+    wider = plan_sweep(small_scenario, strategies="prudent,oracle,meek", seeds="0..4")
+    report = run_sweep(wider, out, resume=True)
+    assert report.skipped == 2 * 3 * 3 and report.ran == wider_total(wider) - report.skipped
+    fresh = tmp_path / "fresh.csv"
+    run_sweep(wider, fresh)
+    assert rows_of(out) == rows_of(fresh)
+    assert len(lines_of(out)) == len(lines_of(fresh))
+
+
+def wider_total(plan) -> int:
+    return len(plan.tasks())
+
+
+def test_same_rows_with_one_and_two_workers(small_scenario, tmp_path):
+    one, two = tmp_path / "one.csv", tmp_path / "two.csv"
+    run_sweep(plan_sweep(small_scenario, workers=1), one)
+    run_sweep(plan_sweep(small_scenario, workers=2, batch_size=3), two)
+    assert rows_of(one) == rows_of(two)
+    # sorted by key at the end: the same lines in the same order, timing columns aside
+    strip = [c for c in COLUMNS if not c.startswith("planner_ms")]
+    a, b = read_results(one)[strip], read_results(two)[strip]
+    assert a.astype(str).equals(b.astype(str))
+
+
+def test_same_rows_on_a_dask_local_cluster(small_scenario, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    local = tmp_path / "local.csv"
+    run_sweep(plan_sweep(small_scenario, workers=2), local)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+        dashboard_address=None, silence_logs=40,
+    ) as cluster:
+        dask = tmp_path / "dask.csv"
+        plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
+        report = run_sweep(plan, dask)
+    assert report.ran == report.planned and report.errors == 0
+    assert rows_of(local) == rows_of(dask)
+
+
+def test_cli_sweep_writes_csv_summary_and_plots(small_scenario, tmp_path, capsys):
+    out = tmp_path / "results" / "small.csv"
+    code = main(["sweep", str(small_scenario), "--strategies", "guarded,prudent,oracle",
+                 "--seeds", "4", "--occupancy", "0.6,0.9", "--workers", "2", "--out", str(out)])
+    assert code == 0
+    printed = capsys.readouterr().out
+    assert "guarded" in printed and "baseline" in printed and "t-interval" in printed
+    assert len(read_results(out)) == 3 * 2 * 4
+    assert (tmp_path / "results" / "small.summary.csv").stat().st_size > 0
+    for png in ("small.distributions.png", "small.occupancy.png"):
+        data = (tmp_path / "results" / png).read_bytes()
+        assert data.startswith(b"\x89PNG") and len(data) > 10_000
+
+
+def test_cli_runs_as_a_module(small_scenario, tmp_path):
+    out = tmp_path / "m.csv"
+    done = subprocess.run(
+        [sys.executable, "-m", "parksim.cli", "sweep", str(small_scenario), "--strategies",
+         "prudent,oracle", "--seeds", "2", "--occupancy", "0.8", "--out", str(out), "--no-plot"],
+        cwd=ROOT, capture_output=True, text=True, timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    assert len(lines_of(out)) == 1 + 2 * 2
