@@ -16,10 +16,12 @@ On Dask, the scheduler reschedules a dead worker's tasks itself and gives up wit
 from __future__ import annotations
 
 import multiprocessing
+import os
 import sys
 from collections import deque
 from collections.abc import Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+import time
+from concurrent.futures import FIRST_COMPLETED, CancelledError, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import replace
 
@@ -27,6 +29,9 @@ from parksim.experiments.plan import EpisodeTask, SweepPlan
 from parksim.experiments.worker import BatchJob, EpisodeFn, error_result, init_worker, run_batch
 
 WORKER_DIED = "worker process died while running this episode"
+# A future of a broken pool that has not failed this long after the break never will: Python
+# 3.11's pool can lose a task submitted while it breaks (the broken flag is set unlocked).
+BROKEN_GRACE_S = 3.0
 
 
 def batch_size_for(plan: SweepPlan, n_episodes: int) -> int:
@@ -82,25 +87,37 @@ class LocalPool:
         self.quarantine: ProcessPoolExecutor | None = None
         self.main_generation = 0
         self.quarantine_generation = 0
+        self.broken_at: dict[tuple[str, int], float] = {}  # (pool, generation) -> when it broke
 
     def _new(self, workers: int) -> ProcessPoolExecutor:
-        initargs = (self.plan.scenario_content, self.plan.scenario_path, self.plan.occupancies)
+        initargs = (os.getpid(), self.plan.scenario_content, self.plan.scenario_path, self.plan.occupancies)
         return ProcessPoolExecutor(
             max_workers=workers, mp_context=self.ctx, initializer=init_worker, initargs=initargs
         )
 
     def submit_main(self, job: BatchJob) -> tuple[Future, int]:
-        if self.main is None:
-            self.main = self._new(self.plan.workers)
-        return self.main.submit(run_batch, job), self.main_generation
+        for _ in range(2):  # the pool may have broken since we last looked: once more on a new one
+            if self.main is None:
+                self.main = self._new(self.plan.workers)
+            try:
+                return self.main.submit(run_batch, job), self.main_generation
+            except BrokenProcessPool:
+                self.broke("main", self.main_generation)
+        raise BrokenProcessPool("could not start a process pool")
 
     def submit_quarantine(self, job: BatchJob) -> tuple[Future, int]:
-        if self.quarantine is None:
-            self.quarantine = self._new(1)
-        return self.quarantine.submit(run_batch, job), self.quarantine_generation
+        for _ in range(2):
+            if self.quarantine is None:
+                self.quarantine = self._new(1)
+            try:
+                return self.quarantine.submit(run_batch, job), self.quarantine_generation
+            except BrokenProcessPool:
+                self.broke("quarantine", self.quarantine_generation)
+        raise BrokenProcessPool("could not start a process pool")
 
     def broke(self, which: str, generation: int) -> None:
         """Drop a broken pool (once per break: later failures of the same pool see a newer one)."""
+        self.broken_at.setdefault((which, generation), time.monotonic())
         if which == "main" and generation == self.main_generation and self.main is not None:
             self.main.shutdown(wait=False, cancel_futures=True)
             self.main, self.main_generation = None, self.main_generation + 1
@@ -137,12 +154,21 @@ def run_local(
                 suspect = (suspects.popleft(),)
                 future, generation = pools.submit_quarantine(make_job(plan, suspect, episode_fn))
                 in_flight[future] = ("quarantine", suspect, generation)
-            done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
-            for future in done:
+            done, _ = wait(in_flight, timeout=1.0, return_when=FIRST_COMPLETED)
+            now = time.monotonic()
+            lost = {
+                f for f, (kind, _, generation) in in_flight.items()
+                if f not in done and now - pools.broken_at.get((kind, generation), now)
+                > BROKEN_GRACE_S
+            }
+            for future in (*done, *lost):
                 kind, batch, generation = in_flight.pop(future)
                 try:
+                    if future in lost:
+                        future.cancel()
+                        raise BrokenProcessPool("lost by a broken pool")
                     rows = future.result()
-                except BrokenProcessPool:
+                except (BrokenProcessPool, CancelledError):
                     pools.broke(kind, generation)
                     if kind == "main":
                         suspects.extend(batch)

@@ -146,21 +146,37 @@ def run_batch(job: BatchJob) -> list[dict]:
         return [run_task(job, scenario, task) for task in job.tasks]
 
 
-def watch_parent(interval_s: float = 1.0) -> None:
-    """Pool initializer: exit when the process that started this one is gone.
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` still runs (a zombie, killed but not yet reaped, does not)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    try:
+        with open(f"/proc/{pid}/stat", encoding="ascii") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:  # no /proc here: trust kill()
+        return True
+
+
+def watch_sweep(sweep_pid: int, interval_s: float = 0.5) -> None:
+    """Pool initializer: exit when the sweep that started this worker is gone.
 
     A pool's workers block on their task queue forever if the sweep is killed (SIGKILL gives it
-    no chance to stop them); this makes them follow it.
+    no chance to stop them), and forkserver workers keep their server alive with them; this
+    makes them follow the sweep out.
     """
     parent = os.getppid()
 
     def watch() -> None:
         while True:
             time.sleep(interval_s)
-            if os.getppid() != parent:
+            if not _alive(sweep_pid) or (parent == sweep_pid and os.getppid() != parent):
                 os._exit(0)
 
-    threading.Thread(target=watch, name="parksim-parent-watch", daemon=True).start()
+    threading.Thread(target=watch, name="parksim-sweep-watch", daemon=True).start()
 
 
 def warm_up(scenario_content: bytes, source: str, occupancies: Sequence[float]) -> None:
@@ -170,8 +186,10 @@ def warm_up(scenario_content: bytes, source: str, occupancies: Sequence[float]) 
         scenario.with_occupancy(occ).context()
 
 
-def init_worker(scenario_content: bytes, source: str, occupancies: Sequence[float]) -> None:
-    watch_parent()
+def init_worker(
+    sweep_pid: int, scenario_content: bytes, source: str, occupancies: Sequence[float]
+) -> None:
+    watch_sweep(sweep_pid)
     try:
         warm_up(scenario_content, source, occupancies)
     except Exception:  # a broken scenario shows up as error rows, with its message

@@ -20,3 +20,11 @@ def raise_on_one_episode(scenario, strategy, seed, backend="graph", solver=None,
     if strategy == CRASH_STRATEGY and seed == CRASH_SEED:
         raise RuntimeError("simulated failure\nsecond line")
     return run_episode(scenario, strategy, seed, backend, solver, **options)
+
+
+def slow_episode(scenario, strategy, seed, backend="graph", solver=None, **options):
+    """A real episode that takes at least 20 ms: leaves time to kill a worker mid-sweep."""
+    import time
+
+    time.sleep(0.02)
+    return run_episode(scenario, strategy, seed, backend, solver, **options)

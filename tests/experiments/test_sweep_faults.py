@@ -1,0 +1,154 @@
+"""Faults: episodes that raise, workers that die, sweeps that are killed and resumed."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import psutil
+import pytest
+from sweep_faulty import (
+    CRASH_SEED,
+    CRASH_STRATEGY,
+    exit_on_one_episode,
+    raise_on_one_episode,
+    slow_episode,
+)
+from sweep_support import lines_of, rows_of
+
+from parksim.experiments import plan_sweep, run_sweep
+from parksim.experiments.execute import WORKER_DIED
+from parksim.experiments.store import read_results
+
+ROOT = Path(__file__).resolve().parents[2]
+STRATEGIES = "prudent,meek,oracle"
+
+
+def _without(frame, strategy, seed):
+    return frame[~((frame["strategy"] == strategy) & (frame["seed"] == seed))]
+
+
+def test_an_episode_that_raises_is_an_error_row(small_scenario, tmp_path):
+    plan = plan_sweep(small_scenario, strategies=STRATEGIES, workers=2, batch_size=4)
+    out = tmp_path / "raise.csv"
+    report = run_sweep(plan, out, episode_fn=raise_on_one_episode)
+    frame = read_results(out)
+    assert len(frame) == report.planned and report.errors == len(plan.occupancies)
+    errors = frame[frame["outcome"] == "error"]
+    assert set(zip(errors["strategy"], errors["seed"], strict=True)) == {(CRASH_STRATEGY, CRASH_SEED)}
+    assert (errors["error"] == "RuntimeError: simulated failure | second line").all()
+    assert (errors["scenario_hash"] == plan.scenario_hash).all()
+    assert len(lines_of(out)) == 1 + report.planned  # the message stayed on one line
+
+
+def test_a_worker_that_dies_mid_episode_is_an_error_row(small_scenario, tmp_path):
+    plan = plan_sweep(small_scenario, strategies=STRATEGIES, workers=2, batch_size=4)
+    crashed, clean = tmp_path / "crashed.csv", tmp_path / "clean.csv"
+    report = run_sweep(plan, crashed, episode_fn=exit_on_one_episode)
+    frame = read_results(crashed)
+    assert len(frame) == report.planned
+    assert not frame[["strategy", "occupancy", "seed"]].duplicated().any()
+    errors = frame[frame["outcome"] == "error"]
+    assert set(zip(errors["strategy"], errors["seed"], strict=True)) == {(CRASH_STRATEGY, CRASH_SEED)}
+    assert len(errors) == len(plan.occupancies)
+    assert errors["error"].str.startswith(WORKER_DIED).all()
+    # every other episode (those that shared a batch or the pool with the crash included) ran
+    run_sweep(plan, clean)
+    ok = _without(read_results(clean), CRASH_STRATEGY, CRASH_SEED)
+    assert rows_of_frame(_without(frame, CRASH_STRATEGY, CRASH_SEED)) == rows_of_frame(ok)
+
+
+def rows_of_frame(frame):
+    from parksim.experiments.store import DETERMINISTIC_COLUMNS
+
+    return set(frame[list(DETERMINISTIC_COLUMNS)].astype(str).itertuples(index=False, name=None))
+
+
+def _pool_workers() -> list[psutil.Process]:
+    """This process's pool workers: children of the forkserver (or direct children on spawn)."""
+    me = psutil.Process()
+    found = []
+    for child in me.children(recursive=True):
+        try:
+            if child.ppid() != me.pid or "spawn_main" in " ".join(child.cmdline()):
+                found.append(child)
+        except psutil.NoSuchProcess:
+            continue
+    return found
+
+
+def test_a_worker_killed_from_outside_loses_nothing(small_scenario, tmp_path):
+    plan = plan_sweep(small_scenario, strategies=STRATEGIES, seeds="0..11", workers=2,
+                      batch_size=3)
+    out, clean = tmp_path / "killed.csv", tmp_path / "clean.csv"
+    killed: list[int] = []
+
+    def kill_one_worker() -> None:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and not killed:
+            if out.exists() and len(lines_of(out)) > 10:
+                for worker in _pool_workers():
+                    worker.kill()
+                    killed.append(worker.pid)
+                    break
+            time.sleep(0.01)
+
+    killer = threading.Thread(target=kill_one_worker, daemon=True)
+    killer.start()
+    report = run_sweep(plan, out, episode_fn=slow_episode)
+    killer.join(timeout=5)
+    assert killed, "the sweep finished before a worker could be killed"
+    # the innocent episodes of the broken pool were rerun: nothing lost, nothing recorded twice
+    assert report.errors == 0
+    run_sweep(plan, clean)
+    assert rows_of(out) == rows_of(clean)
+    assert len(lines_of(out)) == len(lines_of(clean))
+
+
+def _wait_for_rows(path: Path, rows: int, process: subprocess.Popen, timeout: float = 60) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if process.poll() is not None:
+            pytest.fail(f"the sweep ended before it was interrupted: {process.stderr.read()}")
+        if path.exists() and path.read_bytes().count(b"\n") > rows:
+            return
+        time.sleep(0.01)
+    pytest.fail("the sweep wrote no rows in time")
+
+
+@pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGINT])
+def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path, how):
+    out, clean = tmp_path / "interrupted.csv", tmp_path / "clean.csv"
+    args = ["sweep", str(small_scenario), "--strategies", "guarded,prudent,meek,oracle",
+            "--seeds", "0..99", "--occupancy", "0.5,0.8", "--workers", "2", "--batch", "2",
+            "--no-plot"]
+    command = [sys.executable, "-m", "parksim.cli", *args, "--out", str(out)]
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+    _wait_for_rows(out, 60, process)
+    workers = [p.pid for p in psutil.Process(process.pid).children(recursive=True)]
+    os.kill(process.pid, how)
+    code = process.wait(timeout=30)
+    _, stderr = process.communicate()
+    if how == signal.SIGINT:
+        assert code == 130 and "--resume" in stderr
+    else:
+        assert code == -signal.SIGKILL
+    written = len(lines_of(out))
+    assert 60 < written < 1 + 4 * 2 * 100, "the sweep was not interrupted mid-run"
+    # the pool's processes follow the sweep out (nothing left computing for nobody)
+    gone, alive = psutil.wait_procs([psutil.Process(p) for p in workers if psutil.pid_exists(p)],
+                                    timeout=10)
+    assert not alive
+    resumed = subprocess.run([*command, "--resume"], cwd=ROOT, capture_output=True, text=True,
+                             timeout=120)
+    assert resumed.returncode == 0, resumed.stderr
+    run_sweep(plan_sweep(small_scenario, strategies="guarded,prudent,meek,oracle",
+                         seeds="0..99", occupancies=[0.5, 0.8], workers=2), clean)
+    assert rows_of(out) == rows_of(clean)
+    assert len(lines_of(out)) == len(lines_of(clean))  # no duplicates
