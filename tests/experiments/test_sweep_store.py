@@ -1,0 +1,85 @@
+"""The sweep CSV on disk: partial lines, foreign files, scenario changes, and bad input."""
+
+from __future__ import annotations
+
+import pytest
+from sweep_support import lines_of, rows_of
+
+from parksim.cli import main
+from parksim.experiments import plan_sweep, run_sweep
+from parksim.experiments.store import ResultsError, ResultsFile
+
+
+def test_resume_drops_a_trailing_partial_line(small_scenario, tmp_path):
+    plan = plan_sweep(small_scenario, strategies="prudent,oracle", seeds="0..3")
+    out, clean = tmp_path / "cut.csv", tmp_path / "clean.csv"
+    run_sweep(plan, clean)
+    text = clean.read_text()
+    lines = text.splitlines(keepends=True)
+    out.write_text("".join(lines[:5]) + lines[5][:17])  # killed in the middle of a write
+    report = run_sweep(plan, out, resume=True)
+    assert report.dropped_partial == 17 and report.skipped == 4 and report.ran == len(lines) - 5
+    assert rows_of(out) == rows_of(clean)
+    assert len(lines_of(out)) == len(lines)
+
+
+def test_resume_refuses_a_csv_of_another_scenario(small_scenario, tmp_path):
+    out = tmp_path / "sweep.csv"
+    run_sweep(plan_sweep(small_scenario, strategies="prudent", seeds="2"), out)
+    small_scenario.write_text(small_scenario.read_text().replace("row_gap = 16.0",
+                                                                 "row_gap = 15.0"))
+    changed = plan_sweep(small_scenario, strategies="prudent", seeds="2")
+    with pytest.raises(ResultsError, match="scenario hash .* changed"):
+        run_sweep(changed, out, resume=True)
+
+
+def test_an_existing_csv_needs_resume_or_overwrite(small_scenario, tmp_path):
+    out = tmp_path / "sweep.csv"
+    plan = plan_sweep(small_scenario, strategies="prudent", seeds="2")
+    run_sweep(plan, out)
+    with pytest.raises(ResultsError, match="--resume"):
+        run_sweep(plan, out)
+    assert run_sweep(plan, out, overwrite=True).ran == len(plan.tasks())
+
+
+def test_resume_refuses_a_file_that_is_not_a_sweep_csv(tmp_path):
+    path = tmp_path / "other.csv"
+    path.write_text("a,b\n1,2\n")
+    with pytest.raises(ResultsError, match="header"):
+        ResultsFile(path, "0" * 16, resume=True)
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--strategies", "guarded,nosuch"], "unknown strategy 'nosuch'"),
+        (["--strategies", "sumo-reroute"], "unknown strategy 'sumo-reroute'"),
+        (["--seeds", "5..2"], "--seeds"),
+        (["--occupancy", "0.5,1.5"], "--occupancy"),
+        (["--occupancy", "most"], "--occupancy"),
+        (["--workers", "0"], "--workers"),
+    ],
+)
+def test_bad_sweep_settings_exit_2_with_one_line(small_scenario, tmp_path, capsys, extra,
+                                                 message):
+    code = main(["sweep", str(small_scenario), *extra, "--out", str(tmp_path / "x.csv")])
+    err = capsys.readouterr().err
+    assert code == 2 and message in err and len(err.strip().splitlines()) == 1
+
+
+def test_cli_refuses_to_overwrite_and_to_mix_scenarios(small_scenario, tmp_path, capsys):
+    out = tmp_path / "x.csv"
+    args = ["sweep", str(small_scenario), "--strategies", "prudent", "--seeds", "2",
+            "--occupancy", "0.8", "--no-plot", "--out", str(out)]
+    assert main(args) == 0
+    assert main(args) == 2 and "--resume" in capsys.readouterr().err
+    small_scenario.write_text(small_scenario.read_text().replace("col_gap = 2.5",
+                                                                 "col_gap = 2.6"))
+    assert main([*args, "--resume"]) == 2
+    assert "scenario hash" in capsys.readouterr().err
+
+
+def test_missing_files_exit_2(tmp_path, capsys):
+    assert main(["sweep", str(tmp_path / "none.toml"), "--out", str(tmp_path / "x.csv")]) == 2
+    assert main(["plot", str(tmp_path / "none.csv")]) == 2
+    assert "no such" in capsys.readouterr().err

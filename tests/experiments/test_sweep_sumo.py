@@ -1,0 +1,28 @@
+"""The same sweep machinery on the SUMO backend (where parksim.sumo is installed)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("parksim.sumo.episode")
+
+from parksim.experiments import plan_sweep, run_sweep  # noqa: E402
+from parksim.experiments.store import read_results  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.sumo
+def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
+    plan = plan_sweep(ROOT / "scenarios" / "paper_iva.toml", strategies="prudent,guarded",
+                      seeds="2", occupancies=[0.8], backend="sumo", workers=2)
+    out = tmp_path / "sumo.csv"
+    report = run_sweep(plan, out)
+    frame = read_results(out)
+    assert len(frame) == report.planned == 4
+    assert set(frame["backend"]) == {"sumo"}
+    assert (frame["sumo_version"] != "").all()
+    assert (frame["drive_m"] >= 0).all()
+    assert run_sweep(plan, out, resume=True).ran == 0
