@@ -44,12 +44,17 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     except ResultsError as err:
         raise BadInput(str(err)) from None
     except KeyboardInterrupt:
-        print(f"parksim: interrupted; every finished episode is in {args.out}: add --resume to"
-              " complete it", file=sys.stderr)
+        print(
+            f"parksim: interrupted; every finished episode is in {args.out}: add --resume to"
+            " complete it",
+            file=sys.stderr,
+        )
         return 130
     if report.dropped_partial:
-        print(f"dropped a partial last line ({report.dropped_partial} bytes) from {args.out}",
-              file=sys.stderr)
+        print(
+            f"dropped a partial last line ({report.dropped_partial} bytes) from {args.out}",
+            file=sys.stderr,
+        )
     rate = f", {report.rate:.1f} episodes/s" if report.ran else ""
     print(
         f"{report.ran} episodes run in {report.elapsed_s:.1f} s{rate}"
@@ -99,13 +104,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     sweep.add_argument("--occupancy", help="occupied fractions, e.g. 0.6,0.8,0.95")
     sweep.add_argument("--backend", choices=BACKENDS)
     sweep.add_argument("--workers", type=int, help="local worker processes")
-    sweep.add_argument("--scheduler", metavar="ADDRESS",
-                       help="run on the Dask cluster of this scheduler (e.g. tcp://host:8786)")
+    sweep.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on the Dask cluster of this scheduler (e.g. tcp://host:8786)",
+    )
     sweep.add_argument("--solver", choices=SOLVERS, help="game solver (default: the scenario's)")
     sweep.add_argument("--batch", type=int, help="episodes per task (default: from the size)")
     sweep.add_argument("--out", required=True, metavar="NAME.csv", help="per-episode CSV")
-    sweep.add_argument("--resume", action="store_true",
-                       help="keep the CSV's rows and run only the episodes it lacks")
+    sweep.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the CSV's rows and run only the episodes it lacks",
+    )
     sweep.add_argument("--overwrite", action="store_true", help="start the CSV again")
     sweep.add_argument("--no-plot", action="store_true", help="skip the pictures")
     sweep.set_defaults(func=cmd_sweep)

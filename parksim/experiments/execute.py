@@ -18,9 +18,9 @@ from __future__ import annotations
 import multiprocessing
 import os
 import sys
+import time
 from collections import deque
 from collections.abc import Iterator, Sequence
-import time
 from concurrent.futures import FIRST_COMPLETED, CancelledError, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import replace
@@ -49,7 +49,9 @@ def batches(tasks: Sequence[EpisodeTask], size: int) -> list[tuple[EpisodeTask, 
     return [tuple(tasks[i : i + size]) for i in range(0, len(tasks), size)]
 
 
-def make_job(plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None) -> BatchJob:
+def make_job(
+    plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None
+) -> BatchJob:
     return BatchJob(
         scenario_content=plan.scenario_content,
         scenario_source=plan.scenario_path,
@@ -62,9 +64,7 @@ def make_job(plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeF
 
 
 def error_rows(plan: SweepPlan, tasks: Sequence[EpisodeTask], message: str) -> list[dict]:
-    return [
-        error_result(plan.scenario, plan.backend, plan.solver, t, message).row() for t in tasks
-    ]
+    return [error_result(plan.scenario, plan.backend, plan.solver, t, message).row() for t in tasks]
 
 
 def _mp_context():
@@ -90,7 +90,12 @@ class LocalPool:
         self.broken_at: dict[tuple[str, int], float] = {}  # (pool, generation) -> when it broke
 
     def _new(self, workers: int) -> ProcessPoolExecutor:
-        initargs = (os.getpid(), self.plan.scenario_content, self.plan.scenario_path, self.plan.occupancies)
+        initargs = (
+            os.getpid(),
+            self.plan.scenario_content,
+            self.plan.scenario_path,
+            self.plan.occupancies,
+        )
         return ProcessPoolExecutor(
             max_workers=workers, mp_context=self.ctx, initializer=init_worker, initargs=initargs
         )
@@ -157,9 +162,10 @@ def run_local(
             done, _ = wait(in_flight, timeout=1.0, return_when=FIRST_COMPLETED)
             now = time.monotonic()
             lost = {
-                f for f, (kind, _, generation) in in_flight.items()
-                if f not in done and now - pools.broken_at.get((kind, generation), now)
-                > BROKEN_GRACE_S
+                f
+                for f, (kind, _, generation) in in_flight.items()
+                if f not in done
+                and now - pools.broken_at.get((kind, generation), now) > BROKEN_GRACE_S
             }
             for future in (*done, *lost):
                 kind, batch, generation = in_flight.pop(future)

@@ -89,7 +89,9 @@ class SweepPlan:
         return self.scenario.digest[:16]
 
     def describe(self) -> str:
-        where = f"Dask scheduler {self.scheduler}" if self.scheduler else f"{self.workers} worker(s)"
+        where = (
+            f"Dask scheduler {self.scheduler}" if self.scheduler else f"{self.workers} worker(s)"
+        )
         return (
             f"{self.scenario.name}: {len(self.strategies)} strategies x {len(self.occupancies)}"
             f" occupancies x {len(self.seeds)} seeds = {len(self.tasks())} episodes on the"

@@ -51,8 +51,13 @@ def plot_distributions(frame: pd.DataFrame, out: Path) -> Path:
     strategies = _strategy_names(frame)
     with_solver = len({s for s, _ in strategies}) < len(strategies)
     occupancies = sorted(frame["occupancy"].unique())
-    fig, axes = plt.subplots(2, len(occupancies), figsize=(max(6.0, 4.2 * len(occupancies)), 8),
-                             sharey="row", squeeze=False)
+    fig, axes = plt.subplots(
+        2,
+        len(occupancies),
+        figsize=(max(6.0, 4.2 * len(occupancies)), 8),
+        sharey="row",
+        squeeze=False,
+    )
     for col, occ in enumerate(occupancies):
         here = parked[parked["occupancy"] == occ]
         for row, metric in enumerate(("cost", "regret")):
@@ -63,20 +68,30 @@ def plot_distributions(frame: pd.DataFrame, out: Path) -> Path:
             ]
             positions = [i for i, d in enumerate(data) if len(d)]
             if positions:
-                ax.boxplot([data[i] for i in positions], positions=positions, widths=0.6,
-                           showmeans=True, meanprops=dict(marker="D", markerfacecolor="white",
-                                                          markeredgecolor="black", markersize=5),
-                           flierprops=dict(marker=".", markersize=4, alpha=0.5))
+                ax.boxplot(
+                    [data[i] for i in positions],
+                    positions=positions,
+                    widths=0.6,
+                    showmeans=True,
+                    meanprops=dict(
+                        marker="D", markerfacecolor="white", markeredgecolor="black", markersize=5
+                    ),
+                    flierprops=dict(marker=".", markersize=4, alpha=0.5),
+                )
             ax.set_xticks(range(len(strategies)))
-            ax.set_xticklabels([_name(s, v, with_solver) for s, v in strategies], rotation=35,
-                               ha="right")
+            ax.set_xticklabels(
+                [_name(s, v, with_solver) for s, v in strategies], rotation=35, ha="right"
+            )
             ax.set_xlim(-0.6, len(strategies) - 0.4)
             ax.grid(axis="y", alpha=0.3)
             if row == 0:
                 ax.set_title(f"occupancy {occ:g}")
             if col == 0:
-                ax.set_ylabel("cost J (parked episodes)" if metric == "cost"
-                              else "regret = cost - oracle cost")
+                ax.set_ylabel(
+                    "cost J (parked episodes)"
+                    if metric == "cost"
+                    else "regret = cost - oracle cost"
+                )
     fig.suptitle(f"Cost and regret per strategy: {_label(frame)}")
     fig.tight_layout()
     fig.savefig(out, dpi=110)

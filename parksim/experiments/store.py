@@ -22,8 +22,17 @@ from parksim.record import COLUMNS
 
 HEADER = ",".join(COLUMNS) + "\n"
 STRING_COLUMNS = (
-    "scenario", "backend", "strategy", "solver", "outcome", "parked_node", "error", "path",
-    "parksim_version", "sumo_version", "scenario_hash",
+    "scenario",
+    "backend",
+    "strategy",
+    "solver",
+    "outcome",
+    "parked_node",
+    "error",
+    "path",
+    "parksim_version",
+    "sumo_version",
+    "scenario_hash",
 )
 # Wall-clock measurements: the only columns that differ between two runs of the same episode.
 TIMING_COLUMNS = ("planner_ms_mean", "planner_ms_max")
@@ -120,8 +129,9 @@ class ResultsFile:
             )
         for fields in rows[1:]:
             if len(fields) != len(COLUMNS):
-                raise ResultsError(f"{self.path}: a row has {len(fields)} fields, expected"
-                                   f" {len(COLUMNS)}")
+                raise ResultsError(
+                    f"{self.path}: a row has {len(fields)} fields, expected {len(COLUMNS)}"
+                )
             self.keys.add(line_key(fields))
 
     def append(self, rows: Iterable[dict]) -> int:
@@ -167,8 +177,14 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
 
     def order(line: str):
         k = line_key(next(csv.reader([line])))
-        return (rank.get(k.strategy, len(rank)), k.strategy, k.backend, k.solver, k.occupancy,
-                k.seed)
+        return (
+            rank.get(k.strategy, len(rank)),
+            k.strategy,
+            k.backend,
+            k.solver,
+            k.occupancy,
+            k.seed,
+        )
 
     body.sort(key=order)
     tmp = path.with_name(path.name + ".tmp")
@@ -184,8 +200,12 @@ def read_results(path: str | Path) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise ResultsError(f"{path}: no such results file")
-    frame = pd.read_csv(path, dtype={c: str for c in STRING_COLUMNS}, keep_default_na=False,
-                        na_values={c: [""] for c in COLUMNS if c not in STRING_COLUMNS})
+    frame = pd.read_csv(
+        path,
+        dtype={c: str for c in STRING_COLUMNS},
+        keep_default_na=False,
+        na_values={c: [""] for c in COLUMNS if c not in STRING_COLUMNS},
+    )
     missing = [c for c in COLUMNS if c not in frame.columns]
     if missing:
         raise ResultsError(f"{path}: not a parksim sweep CSV (missing {', '.join(missing)})")

@@ -28,10 +28,36 @@ LEVEL = 0.95
 
 # t(0.975, df) for df = 1..30, to 6 decimals (standard tables).
 _T975 = (
-    12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004, 2.262157,
-    2.228139, 2.200985, 2.178813, 2.160369, 2.144787, 2.131450, 2.119905, 2.109816, 2.100922,
-    2.093024, 2.085963, 2.079614, 2.073873, 2.068658, 2.063899, 2.059539, 2.055529, 2.051831,
-    2.048407, 2.045230, 2.042272,
+    12.706205,
+    4.302653,
+    3.182446,
+    2.776445,
+    2.570582,
+    2.446912,
+    2.364624,
+    2.306004,
+    2.262157,
+    2.228139,
+    2.200985,
+    2.178813,
+    2.160369,
+    2.144787,
+    2.131450,
+    2.119905,
+    2.109816,
+    2.100922,
+    2.093024,
+    2.085963,
+    2.079614,
+    2.073873,
+    2.068658,
+    2.063899,
+    2.059539,
+    2.055529,
+    2.051831,
+    2.048407,
+    2.045230,
+    2.042272,
 )
 
 
@@ -89,8 +115,14 @@ def summarise(frame: pd.DataFrame) -> pd.DataFrame:
     out = []
     for (backend, strategy, solver, occupancy), group in frame.groupby(GROUP, sort=False):
         ok = group[group["outcome"] != "error"]
-        row = dict(backend=backend, strategy=strategy, solver=solver, occupancy=occupancy,
-                   episodes=len(group), errors=int((group["outcome"] == "error").sum()))
+        row = dict(
+            backend=backend,
+            strategy=strategy,
+            solver=solver,
+            occupancy=occupancy,
+            episodes=len(group),
+            errors=int((group["outcome"] == "error").sum()),
+        )
         share, lo, hi = wilson_interval(int((ok["outcome"] == "parked").sum()), len(ok))
         row.update(parked_share=share, parked_lo=lo, parked_hi=hi)
         for metric in METRICS:
@@ -105,8 +137,7 @@ def summarise(frame: pd.DataFrame) -> pd.DataFrame:
             mean, lo, hi, n = 0.0, 0.0, 0.0, len(mine)
         else:
             mean, lo, hi, n = math.nan, math.nan, math.nan, 0
-        row.update(cost_vs_prudent_mean=mean, cost_vs_prudent_lo=lo, cost_vs_prudent_hi=hi,
-                   pairs=n)
+        row.update(cost_vs_prudent_mean=mean, cost_vs_prudent_lo=lo, cost_vs_prudent_hi=hi, pairs=n)
         out.append(row)
     table = pd.DataFrame(out)
     if table.empty:
@@ -141,29 +172,53 @@ def format_table(table: pd.DataFrame) -> str:
     if table.empty:
         return "(no episodes)"
     several = {c: table[c].nunique() > 1 for c in ("backend", "solver")}
-    heads = ["strategy", "occupancy", "n", "parked", "cost", "regret", "drive_m", "walk_m",
-             "search_s", "cost - prudent"]
+    heads = [
+        "strategy",
+        "occupancy",
+        "n",
+        "parked",
+        "cost",
+        "regret",
+        "drive_m",
+        "walk_m",
+        "search_s",
+        "cost - prudent",
+    ]
     lines = []
     for _, r in table.iterrows():
         name = r["strategy"] + (f" [{r['solver']}]" if several["solver"] and r["solver"] else "")
         name = (f"{r['backend']}:" if several["backend"] else "") + name
         parked = "-" if not math.isfinite(r["parked_share"]) else f"{100 * r['parked_share']:.0f}%"
         n = f"{r['episodes'] - r['errors']}" + (f" ({r['errors']} err)" if r["errors"] else "")
-        lines.append([
-            name, f"{r['occupancy']:g}", n, parked,
-            _pm(r["cost_mean"], r["cost_lo"], r["cost_hi"]),
-            _pm(r["regret_mean"], r["regret_lo"], r["regret_hi"]),
-            _pm(r["drive_m_mean"], r["drive_m_lo"], r["drive_m_hi"]),
-            _pm(r["walk_m_mean"], r["walk_m_lo"], r["walk_m_hi"]),
-            _pm(r["search_time_s_mean"], r["search_time_s_lo"], r["search_time_s_hi"]),
-            "baseline" if r["strategy"] == BASELINE else _pm(
-                r["cost_vs_prudent_mean"], r["cost_vs_prudent_lo"], r["cost_vs_prudent_hi"]),
-        ])
+        lines.append(
+            [
+                name,
+                f"{r['occupancy']:g}",
+                n,
+                parked,
+                _pm(r["cost_mean"], r["cost_lo"], r["cost_hi"]),
+                _pm(r["regret_mean"], r["regret_lo"], r["regret_hi"]),
+                _pm(r["drive_m_mean"], r["drive_m_lo"], r["drive_m_hi"]),
+                _pm(r["walk_m_mean"], r["walk_m_lo"], r["walk_m_hi"]),
+                _pm(r["search_time_s_mean"], r["search_time_s_lo"], r["search_time_s_hi"]),
+                "baseline"
+                if r["strategy"] == BASELINE
+                else _pm(
+                    r["cost_vs_prudent_mean"], r["cost_vs_prudent_lo"], r["cost_vs_prudent_hi"]
+                ),
+            ]
+        )
     widths = [max(len(h), *(len(line[i]) for line in lines)) for i, h in enumerate(heads)]
+
     def fmt(cells):
-        return "  ".join(c.ljust(w) if i < 2 else c.rjust(w) for i, (c, w) in
-                         enumerate(zip(cells, widths, strict=True))).rstrip()
+        return "  ".join(
+            c.ljust(w) if i < 2 else c.rjust(w)
+            for i, (c, w) in enumerate(zip(cells, widths, strict=True))
+        ).rstrip()
+
     text = [fmt(heads), fmt(["-" * w for w in widths])] + [fmt(line) for line in lines]
-    text.append("mean ± half-width of the 95% t-interval; parked: share of episodes (Wilson"
-                " interval in the summary CSV); cost - prudent: paired by seed.")
+    text.append(
+        "mean ± half-width of the 95% t-interval; parked: share of episodes (Wilson"
+        " interval in the summary CSV); cost - prudent: paired by seed."
+    )
     return "\n".join(text)

@@ -40,7 +40,8 @@ def test_an_episode_that_raises_is_an_error_row(small_scenario, tmp_path):
     frame = read_results(out)
     assert len(frame) == report.planned and report.errors == len(plan.occupancies)
     errors = frame[frame["outcome"] == "error"]
-    assert set(zip(errors["strategy"], errors["seed"], strict=True)) == {(CRASH_STRATEGY, CRASH_SEED)}
+    crashed = {(CRASH_STRATEGY, CRASH_SEED)}
+    assert set(zip(errors["strategy"], errors["seed"], strict=True)) == crashed
     assert (errors["error"] == "RuntimeError: simulated failure | second line").all()
     assert (errors["scenario_hash"] == plan.scenario_hash).all()
     assert len(lines_of(out)) == 1 + report.planned  # the message stayed on one line
@@ -54,7 +55,8 @@ def test_a_worker_that_dies_mid_episode_is_an_error_row(small_scenario, tmp_path
     assert len(frame) == report.planned
     assert not frame[["strategy", "occupancy", "seed"]].duplicated().any()
     errors = frame[frame["outcome"] == "error"]
-    assert set(zip(errors["strategy"], errors["seed"], strict=True)) == {(CRASH_STRATEGY, CRASH_SEED)}
+    crashed = {(CRASH_STRATEGY, CRASH_SEED)}
+    assert set(zip(errors["strategy"], errors["seed"], strict=True)) == crashed
     assert len(errors) == len(plan.occupancies)
     assert errors["error"].str.startswith(WORKER_DIED).all()
     # every other episode (those that shared a batch or the pool with the crash included) ran
@@ -83,8 +85,7 @@ def _pool_workers() -> list[psutil.Process]:
 
 
 def test_a_worker_killed_from_outside_loses_nothing(small_scenario, tmp_path):
-    plan = plan_sweep(small_scenario, strategies=STRATEGIES, seeds="0..11", workers=2,
-                      batch_size=3)
+    plan = plan_sweep(small_scenario, strategies=STRATEGIES, seeds="0..11", workers=2, batch_size=3)
     out, clean = tmp_path / "killed.csv", tmp_path / "clean.csv"
     killed: list[int] = []
 
@@ -124,12 +125,25 @@ def _wait_for_rows(path: Path, rows: int, process: subprocess.Popen, timeout: fl
 @pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGINT])
 def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path, how):
     out, clean = tmp_path / "interrupted.csv", tmp_path / "clean.csv"
-    args = ["sweep", str(small_scenario), "--strategies", "guarded,prudent,meek,oracle",
-            "--seeds", "0..99", "--occupancy", "0.5,0.8", "--workers", "2", "--batch", "2",
-            "--no-plot"]
+    args = [
+        "sweep",
+        str(small_scenario),
+        "--strategies",
+        "guarded,prudent,meek,oracle",
+        "--seeds",
+        "0..99",
+        "--occupancy",
+        "0.5,0.8",
+        "--workers",
+        "2",
+        "--batch",
+        "2",
+        "--no-plot",
+    ]
     command = [sys.executable, "-m", "parksim.cli", *args, "--out", str(out)]
-    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
+    process = subprocess.Popen(
+        command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
     _wait_for_rows(out, 60, process)
     workers = [p.pid for p in psutil.Process(process.pid).children(recursive=True)]
     os.kill(process.pid, how)
@@ -142,13 +156,23 @@ def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path,
     written = len(lines_of(out))
     assert 60 < written < 1 + 4 * 2 * 100, "the sweep was not interrupted mid-run"
     # the pool's processes follow the sweep out (nothing left computing for nobody)
-    gone, alive = psutil.wait_procs([psutil.Process(p) for p in workers if psutil.pid_exists(p)],
-                                    timeout=10)
+    gone, alive = psutil.wait_procs(
+        [psutil.Process(p) for p in workers if psutil.pid_exists(p)], timeout=10
+    )
     assert not alive
-    resumed = subprocess.run([*command, "--resume"], cwd=ROOT, capture_output=True, text=True,
-                             timeout=120)
+    resumed = subprocess.run(
+        [*command, "--resume"], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
     assert resumed.returncode == 0, resumed.stderr
-    run_sweep(plan_sweep(small_scenario, strategies="guarded,prudent,meek,oracle",
-                         seeds="0..99", occupancies=[0.5, 0.8], workers=2), clean)
+    run_sweep(
+        plan_sweep(
+            small_scenario,
+            strategies="guarded,prudent,meek,oracle",
+            seeds="0..99",
+            occupancies=[0.5, 0.8],
+            workers=2,
+        ),
+        clean,
+    )
     assert rows_of(out) == rows_of(clean)
     assert len(lines_of(out)) == len(lines_of(clean))  # no duplicates

@@ -92,8 +92,12 @@ def test_same_rows_on_a_dask_local_cluster(small_scenario, tmp_path):
     local = tmp_path / "local.csv"
     run_sweep(plan_sweep(small_scenario, workers=2), local)
     with distributed.LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-        dashboard_address=None, silence_logs=40,
+        n_workers=2,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        silence_logs=40,
     ) as cluster:
         dask = tmp_path / "dask.csv"
         plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
@@ -104,8 +108,22 @@ def test_same_rows_on_a_dask_local_cluster(small_scenario, tmp_path):
 
 def test_cli_sweep_writes_csv_summary_and_plots(small_scenario, tmp_path, capsys):
     out = tmp_path / "results" / "small.csv"
-    code = main(["sweep", str(small_scenario), "--strategies", "guarded,prudent,oracle",
-                 "--seeds", "4", "--occupancy", "0.6,0.9", "--workers", "2", "--out", str(out)])
+    code = main(
+        [
+            "sweep",
+            str(small_scenario),
+            "--strategies",
+            "guarded,prudent,oracle",
+            "--seeds",
+            "4",
+            "--occupancy",
+            "0.6,0.9",
+            "--workers",
+            "2",
+            "--out",
+            str(out),
+        ]
+    )
     assert code == 0
     printed = capsys.readouterr().out
     assert "guarded" in printed and "baseline" in printed and "t-interval" in printed
@@ -119,9 +137,26 @@ def test_cli_sweep_writes_csv_summary_and_plots(small_scenario, tmp_path, capsys
 def test_cli_runs_as_a_module(small_scenario, tmp_path):
     out = tmp_path / "m.csv"
     done = subprocess.run(
-        [sys.executable, "-m", "parksim.cli", "sweep", str(small_scenario), "--strategies",
-         "prudent,oracle", "--seeds", "2", "--occupancy", "0.8", "--out", str(out), "--no-plot"],
-        cwd=ROOT, capture_output=True, text=True, timeout=60,
+        [
+            sys.executable,
+            "-m",
+            "parksim.cli",
+            "sweep",
+            str(small_scenario),
+            "--strategies",
+            "prudent,oracle",
+            "--seeds",
+            "2",
+            "--occupancy",
+            "0.8",
+            "--out",
+            str(out),
+            "--no-plot",
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=60,
     )
     assert done.returncode == 0, done.stderr
     assert len(lines_of(out)) == 1 + 2 * 2

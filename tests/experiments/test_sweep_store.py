@@ -26,8 +26,9 @@ def test_resume_drops_a_trailing_partial_line(small_scenario, tmp_path):
 def test_resume_refuses_a_csv_of_another_scenario(small_scenario, tmp_path):
     out = tmp_path / "sweep.csv"
     run_sweep(plan_sweep(small_scenario, strategies="prudent", seeds="2"), out)
-    small_scenario.write_text(small_scenario.read_text().replace("row_gap = 16.0",
-                                                                 "row_gap = 15.0"))
+    small_scenario.write_text(
+        small_scenario.read_text().replace("row_gap = 16.0", "row_gap = 15.0")
+    )
     changed = plan_sweep(small_scenario, strategies="prudent", seeds="2")
     with pytest.raises(ResultsError, match="scenario hash .* changed"):
         run_sweep(changed, out, resume=True)
@@ -60,8 +61,7 @@ def test_resume_refuses_a_file_that_is_not_a_sweep_csv(tmp_path):
         (["--workers", "0"], "--workers"),
     ],
 )
-def test_bad_sweep_settings_exit_2_with_one_line(small_scenario, tmp_path, capsys, extra,
-                                                 message):
+def test_bad_sweep_settings_exit_2_with_one_line(small_scenario, tmp_path, capsys, extra, message):
     code = main(["sweep", str(small_scenario), *extra, "--out", str(tmp_path / "x.csv")])
     err = capsys.readouterr().err
     assert code == 2 and message in err and len(err.strip().splitlines()) == 1
@@ -69,12 +69,22 @@ def test_bad_sweep_settings_exit_2_with_one_line(small_scenario, tmp_path, capsy
 
 def test_cli_refuses_to_overwrite_and_to_mix_scenarios(small_scenario, tmp_path, capsys):
     out = tmp_path / "x.csv"
-    args = ["sweep", str(small_scenario), "--strategies", "prudent", "--seeds", "2",
-            "--occupancy", "0.8", "--no-plot", "--out", str(out)]
+    args = [
+        "sweep",
+        str(small_scenario),
+        "--strategies",
+        "prudent",
+        "--seeds",
+        "2",
+        "--occupancy",
+        "0.8",
+        "--no-plot",
+        "--out",
+        str(out),
+    ]
     assert main(args) == 0
     assert main(args) == 2 and "--resume" in capsys.readouterr().err
-    small_scenario.write_text(small_scenario.read_text().replace("col_gap = 2.5",
-                                                                 "col_gap = 2.6"))
+    small_scenario.write_text(small_scenario.read_text().replace("col_gap = 2.5", "col_gap = 2.6"))
     assert main([*args, "--resume"]) == 2
     assert "scenario hash" in capsys.readouterr().err
 

@@ -29,22 +29,35 @@ def test_wilson_interval_of_known_values():
     share, lo, hi = wilson_interval(8, 10)
     assert share == 0.8 and lo == pytest.approx(0.4902, abs=1e-4)
     assert hi == pytest.approx(0.9433, abs=1e-4)
-    assert wilson_interval(10, 10)[2] == pytest.approx(1.0) and wilson_interval(0, 10)[1] == pytest.approx(0.0, abs=1e-12)
+    assert wilson_interval(10, 10)[2] == pytest.approx(1.0)
+    assert wilson_interval(0, 10)[1] == pytest.approx(0.0, abs=1e-12)
 
 
 def _row(strategy, seed, cost, outcome="parked", occupancy=0.8):
-    return dict(backend="graph", strategy=strategy, solver="", occupancy=occupancy, seed=seed,
-                outcome=outcome, cost=cost if outcome == "parked" else np.nan,
-                regret=cost - 10 if outcome == "parked" else np.nan, drive_m=1.0,
-                walk_m=2.0 if outcome == "parked" else np.nan, search_time_s=3.0)
+    return dict(
+        backend="graph",
+        strategy=strategy,
+        solver="",
+        occupancy=occupancy,
+        seed=seed,
+        outcome=outcome,
+        cost=cost if outcome == "parked" else np.nan,
+        regret=cost - 10 if outcome == "parked" else np.nan,
+        drive_m=1.0,
+        walk_m=2.0 if outcome == "parked" else np.nan,
+        search_time_s=3.0,
+    )
 
 
 def test_paired_difference_against_prudent_by_seed():
     rows = [_row("prudent", s, c) for s, c in enumerate([10.0, 20.0, 30.0, 40.0])]
     rows += [_row("guarded", s, c) for s, c in enumerate([11.0, 23.0, 30.0, 41.0])]
     rows += [_row("guarded", 9, 5.0, occupancy=0.9)]  # no prudent partner: not paired
-    rows += [_row("meek", 0, 0.0, outcome="error"), _row("meek", 1, 15.0),
-             _row("meek", 2, 0.0, outcome="no_spot")]
+    rows += [
+        _row("meek", 0, 0.0, outcome="error"),
+        _row("meek", 1, 15.0),
+        _row("meek", 2, 0.0, outcome="no_spot"),
+    ]
     table = summarise(pd.DataFrame(rows)).set_index(["strategy", "occupancy"])
     guarded = table.loc[("guarded", 0.8)]
     mean, lo, hi, n = t_interval([1.0, 3.0, 0.0, 1.0])

@@ -16,8 +16,14 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.mark.sumo
 def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
-    plan = plan_sweep(ROOT / "scenarios" / "paper_iva.toml", strategies="prudent,guarded",
-                      seeds="2", occupancies=[0.8], backend="sumo", workers=2)
+    plan = plan_sweep(
+        ROOT / "scenarios" / "paper_iva.toml",
+        strategies="prudent,guarded",
+        seeds="2",
+        occupancies=[0.8],
+        backend="sumo",
+        workers=2,
+    )
     out = tmp_path / "sumo.csv"
     report = run_sweep(plan, out)
     frame = read_results(out)
