@@ -10,7 +10,8 @@ pool is rebuilt and the episodes of the failed batches become suspects, rerun on
 separate one-process quarantine pool: there a death is attributable, and the episode is recorded
 as an ``error`` row (never retried again). The other episodes go on in the main pool meanwhile.
 On Dask, the scheduler reschedules a dead worker's tasks itself and gives up with
-``KilledWorker`` after a few deaths; a failed batch is split into single episodes the same way.
+``KilledWorker`` after a few deaths (``distributed.scheduler.allowed-failures``); the episodes of
+such a batch become suspects the same way and run alone on the cluster (:func:`run_dask`).
 """
 
 from __future__ import annotations
@@ -195,39 +196,57 @@ def run_dask(
 
     Workers need parksim importable (installed, or on their path). Start them with
     ``--nthreads 1`` for SUMO: a worker process holds one simulation at a time anyway.
+    A batch that fails with ``KilledWorker`` may have shared its worker with the culprit, so its
+    episodes become suspects: new batches wait, and once nothing else is in flight the suspects
+    run one at a time, alone on the cluster, where a death is theirs.
     """
     from distributed import Client, as_completed
     from distributed.scheduler import KilledWorker
 
     client = Client(plan.scheduler, set_as_default=False)
-    futures = {}
+    in_flight: dict = {}  # future -> its episodes
+    alone: set = set()  # futures of suspects that ran with nothing else in flight
     try:
         workers = max(1, len(client.scheduler_info().get("workers", {})))
         size = batch_size_for(replace(plan, workers=workers), len(tasks))
-        for batch in batches(tasks, size):
-            job = make_job(plan, batch, episode_fn)
-            futures[client.submit(run_batch, job, pure=False)] = batch
-        queue = as_completed(list(futures), loop=client.loop)
-        for future in queue:
-            batch = futures.pop(future)
+        pending = deque(batches(tasks, size))
+        suspects: deque[EpisodeTask] = deque()
+        queue = as_completed(loop=client.loop)
+
+        def submit(batch: tuple[EpisodeTask, ...]):
+            future = client.submit(run_batch, make_job(plan, batch, episode_fn), pure=False)
+            in_flight[future] = batch
+            queue.add(future)
+            return future
+
+        def schedule() -> None:
+            if suspects:
+                if not in_flight:
+                    alone.add(submit((suspects.popleft(),)))
+                return
+            while pending and len(in_flight) < 2 * workers:
+                submit(pending.popleft())
+
+        schedule()
+        while in_flight:
+            future = next(queue)
+            batch = in_flight.pop(future)
             try:
                 rows = future.result()
             except KilledWorker:
-                if len(batch) > 1:  # find the culprit: one episode per task
-                    for task in batch:
-                        single = client.submit(
-                            run_batch, make_job(plan, (task,), episode_fn), pure=False
-                        )
-                        futures[single] = (task,)
-                        queue.add(single)
+                if future not in alone:
+                    suspects.extend(batch)
+                    schedule()
                     continue
                 rows = error_rows(plan, batch, WORKER_DIED + " (Dask: KilledWorker)")
             except Exception as err:
                 rows = error_rows(plan, batch, f"{type(err).__name__}: {err}")
+            alone.discard(future)
+            schedule()
             yield rows
     finally:
-        if futures:
-            client.cancel(list(futures))
+        if in_flight:
+            client.cancel(list(in_flight))
         client.close()
 
 

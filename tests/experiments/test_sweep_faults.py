@@ -176,3 +176,32 @@ def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path,
     )
     assert rows_of(out) == rows_of(clean)
     assert len(lines_of(out)) == len(lines_of(clean))  # no duplicates
+
+
+def test_a_dask_worker_that_dies_mid_episode_is_an_error_row(small_scenario, tmp_path):
+    dask = pytest.importorskip("dask")
+    distributed = pytest.importorskip("distributed")
+    plan_args = dict(strategies=STRATEGIES, seeds="0..3", occupancies=[0.8], batch_size=4)
+    out, clean = tmp_path / "dask.csv", tmp_path / "clean.csv"
+    # give up on a task at its first worker death, or the test waits for three restarts
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        with distributed.LocalCluster(
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=None,
+            silence_logs=50,
+        ) as cluster:
+            plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address, **plan_args)
+            report = run_sweep(plan, out, episode_fn=exit_on_one_episode)
+    frame = read_results(out)
+    assert len(frame) == report.planned == 3 * 4
+    errors = frame[frame["outcome"] == "error"]
+    assert list(zip(errors["strategy"], errors["seed"], strict=True)) == [
+        (CRASH_STRATEGY, CRASH_SEED)
+    ]
+    assert errors["error"].str.startswith(WORKER_DIED).all()
+    run_sweep(plan_sweep(small_scenario, **plan_args), clean)
+    ok = _without(read_results(clean), CRASH_STRATEGY, CRASH_SEED)
+    assert rows_of_frame(_without(frame, CRASH_STRATEGY, CRASH_SEED)) == rows_of_frame(ok)
