@@ -34,9 +34,7 @@ def plot_episode(
     data_w = (lot.columns + 1) * lay.col_gap
     data_h = (lot.rows - 1) * lay.row_gap + 2.5 * depth + lay.row_gap * 0.3
     scale = 11.0 / max(data_w, data_h)
-    fig, ax = plt.subplots(
-        figsize=(max(5.0, data_w * scale + 1.5), max(3.5, data_h * scale + 2.0))
-    )
+    fig, ax = plt.subplots(figsize=(max(5.0, data_w * scale + 1.5), max(3.5, data_h * scale + 2.0)))
     for r in range(1, lot.rows + 1):
         a, b = lot.nodes[f"r{r}c1"], lot.nodes[f"r{r}c{lot.columns}"]
         ax.plot([a.x, b.x], [a.y, b.y], color="#cfd8dc", lw=3, zorder=1)

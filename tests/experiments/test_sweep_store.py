@@ -53,8 +53,8 @@ def test_resume_refuses_a_file_that_is_not_a_sweep_csv(tmp_path):
 @pytest.mark.parametrize(
     "extra, message",
     [
-        (["--strategies", "guarded,nosuch"], "unknown strategy 'nosuch'"),
-        (["--strategies", "sumo-reroute"], "unknown strategy 'sumo-reroute'"),
+        (["--strategies", "guarded,nosuch"], "expected one of guarded, secure"),
+        (["--strategies", "sumo-reroute"], "got 'sumo-reroute'"),
         (["--seeds", "5..2"], "--seeds"),
         (["--occupancy", "0.5,1.5"], "--occupancy"),
         (["--occupancy", "most"], "--occupancy"),
