@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Collection
 
 from parksim.planners.base import Decision, PlanContext, Planner, PlannerSettings
-from parksim.planners.game import SOLVERS, GuardedPlanner, SecurePlanner
+from parksim.planners.game import SOLVERS, ExpectedPlanner, GuardedPlanner, SecurePlanner
 from parksim.planners.heuristics import (
     MeekPlanner,
     OptimisticPlanner,
@@ -21,6 +21,7 @@ from parksim.planners.oracle import OraclePlanner
 _BUILDERS: dict[str, Callable[[PlanContext], Planner]] = {
     "guarded": GuardedPlanner,
     "secure": SecurePlanner,
+    "expected": ExpectedPlanner,
     "prudent": PrudentPlanner,
     "meek": MeekPlanner,
     "optimistic": OptimisticPlanner,

@@ -29,6 +29,7 @@ from parksim.planners.worst_case import (
     action_values,
     enumerated,
     exact_guarded,
+    expected_guarded,
     group_min,
 )
 
@@ -146,6 +147,32 @@ class SecurePlanner:
         best = _best(values, moves)
         park = park_cost < INF and not_above(park_cost, values[best])
         return Decision(park, None if park else best, values, _finite(park_cost), approximate)
+
+
+@dataclass
+class ExpectedPlanner:
+    """expected (beyond the paper): guarded with the lot's worst reply replaced by its average.
+
+    Per direction, the expected cost of the cheapest free node within the group's reach when the
+    counter's free spots are spread uniformly over the unvisited spots (closed form,
+    :func:`~parksim.planners.worst_case.expected_fill`); it takes the least and parks when
+    parking here costs no more. It asks what the lot *probably* holds, where guarded asks what it
+    could hold at worst.
+    """
+
+    ctx: PlanContext
+    name: str = "expected"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        ctx = self.ctx
+        moves = directions(ctx.lot, knowledge, ctx.costs)
+        park_cost = _park_cost(ctx, knowledge)
+        if not moves:
+            return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
+        values = expected_guarded(ctx, knowledge, moves)
+        best = _best(values, moves)
+        park = park_cost < INF and not_above(park_cost, values[best])
+        return Decision(park, None if park else best, values, _finite(park_cost))
 
 
 def _finite(value: float) -> float | None:

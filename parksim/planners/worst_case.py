@@ -108,3 +108,43 @@ def enumerated(
     for group in dict.fromkeys(groups):
         guarded[group] = float(table[labels == group].min(axis=0).max())
     return secure, guarded
+
+
+def expected_fill(costs: np.ndarray, capacity: np.ndarray, n_available: int) -> float:
+    """``E[min over free nodes of c]`` when the ``n_available`` free spots are spread uniformly
+    over the unvisited spots (every set of spots equally likely).
+
+    Sort the nodes by cost; the cheapest free node is the j-th when the spots of the first j-1
+    nodes are all taken and the j-th node has a free one. With ``M`` spots in the first nodes,
+    P(none of them free) = C(N - M, n_a) / C(N, n_a).
+    """
+    if n_available <= 0 or costs.size == 0:
+        return INF
+    order = np.argsort(costs, kind="stable")
+    held = np.cumsum(capacity[order])
+    total = int(held[-1])
+    spots = np.arange(total)
+    # q[M] = P(no free spot among the first M spots), by the ratio q[M+1] / q[M]
+    ratio = np.clip((total - spots - n_available) / (total - spots), 0.0, None)
+    q = np.concatenate([[1.0], np.cumprod(ratio)])
+    before = np.concatenate([[1.0], q[held[:-1]]])
+    return float(np.sum(costs[order] * (before - q[held])))
+
+
+def expected_guarded(
+    ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]
+) -> dict[str, float]:
+    """Per direction, the expected best cost over the group's reach under uniform occupancy."""
+    lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
+    here = knowledge.here
+    blocked_now = knowledge.blocked_aisles(lot)
+    idx = _unvisited(ctx, knowledge)
+    n_available = knowledge.n_available(lot)
+    values: dict[str, float] = {}
+    for move in moves:
+        row = lot.aisle_of(move)
+        blocked = blocked_now | {row} if row is not None else blocked_now
+        run = reach(geo, here, move, blocked, base=costs.edge[(here, move)]).costs()[idx]
+        total = costs.w_running * run + costs.w_terminal * geo.terminal[idx]
+        values[move] = expected_fill(total, geo.capacity[idx], n_available)
+    return values
