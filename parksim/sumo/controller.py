@@ -35,6 +35,7 @@ EGO_TYPE = "ego"
 PARK_DURATION_S = 1e6
 SETTLE_LIMIT_S = 60.0  # at most this long to get the pre-filled cars into their stalls
 SEARCH_LIMIT_S = 3600.0  # simulated search time before an episode ends as timeout
+DECISION_LIMIT = 1000  # decisions at one instant without a move: only a livelock gets there
 
 
 class SumoUnavailable(BadInput):
@@ -269,9 +270,17 @@ class EgoRun:
         edge = "entrance"
 
         def decide(knowledge: Knowledge, edge: str) -> tuple[Knowledge, str | None, bool]:
-            """One decision: (knowledge, the next node or None, whether the lap gave out)."""
+            """Ask the planner until it gives a move, a park that books, or the lap gives out.
+
+            Returns (knowledge, the next node or None, whether the lap gave out). A park that
+            cannot be booked (the spots were taken, or the ego can no longer stop for them) is a
+            replan: the ego senses again what it can still book here, reads the counter again,
+            and the planner decides once more. A complete lap starts a new one (the patience
+            clock runs from the first); only a planner that never moves is an error.
+            """
             nonlocal lap_done_at
-            for _ in range(3):
+            unbookable: set[str] = set()  # where a park failed at this instant
+            for _ in range(DECISION_LIMIT):
                 if self.on_decision is not None:
                     self.on_decision(self, knowledge)
                 decision = timed_decide(planner, knowledge, rng, out.times)
@@ -280,14 +289,15 @@ class EgoRun:
                 if decision.park:
                     if self.book(knowledge.here, edge):
                         return knowledge, None, False
-                    if not self.free_spots_at(knowledge.here) and hasattr(planner, "free_nodes"):
+                    out.replans += 1
+                    unbookable.add(knowledge.here)
+                    if hasattr(planner, "free_nodes"):
                         # the oracle's truth (taken at entry) is out of date here: it sees so
                         planner.free_nodes = frozenset(planner.free_nodes) - {knowledge.here}
-                        out.replans += 1
+                    # book() tried every free spot here: none is left that the ego can stop for
                     knowledge = knowledge.sense_again(
-                        len(self.free_spots_at(knowledge.here)),
-                        self.api.simulation.getTime() - start_time,
-                    )
+                        0, self.api.simulation.getTime() - start_time
+                    ).with_counter(self.counter())
                     continue
                 if decision.next is not None:
                     veh.setRoute(
@@ -300,10 +310,13 @@ class EgoRun:
                 if lap_done_at is None:
                     lap_done_at = self.api.simulation.getTime()
                 out.laps += 1
-                knowledge = knowledge.new_lap()
+                knowledge = knowledge.new_lap().with_counter(self.counter())
                 if hasattr(planner, "free_nodes"):  # the oracle looks again, as at the entry
-                    planner.free_nodes = self.free_nodes()
-            raise RuntimeError(f"no decision possible at {knowledge.here}")
+                    planner.free_nodes = self.free_nodes() - unbookable
+            raise RuntimeError(
+                f"the planner gave no move in {DECISION_LIMIT} decisions at {knowledge.here}"
+                " (a livelock)"
+            )
 
         knowledge, expected, gave_out = decide(knowledge, edge)
         last_edge = edge

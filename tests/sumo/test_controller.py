@@ -1,0 +1,59 @@
+"""The ego's decision loop in SUMO: replans after a failed booking, laps, set-up errors."""
+
+from __future__ import annotations
+
+import pytest
+
+from parksim.sumo.episode import run_sumo_episode
+
+pytestmark = pytest.mark.sumo
+
+SMALL = {"rows": 2, "columns": 5, "row_gap": 19.0, "col_gap": 2.7}
+
+
+def take_while_deciding(node: str):
+    """on_decision hook: the first time the ego decides at ``node``, cars take every spot there
+    (parked in the twin areas, from the aisle's other lane) while the ego, held still, makes up
+    its mind; what it sensed on arrival is then out of date and its booking fails."""
+    state: dict = {"counters": []}
+
+    def hook(run, knowledge):
+        state["counters"].append((knowledge.counter, run.counter()))
+        if knowledge.here != node or "taken" in state:
+            return
+        api = run.api
+        heading = api.vehicle.getRoadID("ego").rsplit(".", 1)[1]
+        spots = run.free_spots_at(node)
+        state["taken"] = spots
+        for i, spot in enumerate(spots):
+            twin = next(a for a in run.netmap.areas_of_spot(spot) if not a.endswith(heading))
+            edge = run.netmap.lane_of_area(twin).rsplit("_", 1)[0]
+            api.route.add(f"thief_route{i}", list(api.simulation.findRoute(edge, "leave").edges))
+            api.vehicle.add(f"thief{i}", f"thief_route{i}", departPos="stop")
+            api.vehicle.setParkingAreaStop(f"thief{i}", twin, duration=1e5)
+        api.vehicle.setSpeed("ego", 0.0)
+        for _ in range(20):
+            if not run.free_spots_at(node):
+                break
+            run.step()
+        api.vehicle.setSpeed("ego", -1)
+        assert not run.free_spots_at(node)
+
+    return state, hook
+
+
+@pytest.mark.parametrize("strategy", ["guarded", "prudent", "meek", "oracle"])
+def test_a_failed_booking_is_a_replan_on_a_fresh_counter(strategy, inline):
+    """Every strategy parks at r1c2 first: its spots go while it decides. The failed booking is
+    a replan, the planner re-decides on the counter SUMO shows now and drives on (to r1c3, or
+    round the frozen lot until the lap gives out, by the strategy's direction)."""
+    sc = inline(SMALL, {"mode": "fixed", "free": ["r1c2u", "r1c2d", "r1c3u"]})
+    state, hook = take_while_deciding("r1c2")
+    record = run_sumo_episode(sc, strategy, 0, traffic=False, on_decision=hook)
+    assert state.get("taken") == ["r1c2u", "r1c2d"]
+    assert record.error == "" and record.outcome in ("parked", "no_spot")
+    assert record.replans == 1
+    assert record.parked_node in ("", "r1c3")
+    counters = state["counters"]
+    assert (1, 1) in counters, "the re-decision should see the two spots gone"
+    assert all(seen == truth for seen, truth in counters), "a decision saw a stale counter"
