@@ -78,12 +78,11 @@ def run_sumo_episode(
         files, dt, seed, gui=gui, rerouter=strategy == REROUTE, use_traci=use_traci
     ) as api:
         bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=strategy == REROUTE)
-        speed = scenario.episode.speed_mps or 4.0
-        bg.define_types(speed)
-        bg.prefill(taken)
         run = EgoRun(api, netmap, scenario, bg, door, on_decision=on_decision, on_booked=on_booked)
-        run.settle()
-        try:
+        try:  # set-up errors too become an error record; open_sumo closes SUMO either way
+            bg.define_types(scenario.episode.speed_mps or 4.0)
+            bg.prefill(taken)
+            run.settle()
             if strategy == REROUTE:
                 out = run.run_reroute()
             else:

@@ -57,3 +57,20 @@ def test_a_failed_booking_is_a_replan_on_a_fresh_counter(strategy, inline):
     counters = state["counters"]
     assert (1, 1) in counters, "the re-decision should see the two spots gone"
     assert all(seen == truth for seen, truth in counters), "a decision saw a stale counter"
+
+
+def test_a_set_up_error_is_an_error_record_and_sumo_is_closed(scenario, monkeypatch):
+    """The pre-filled cars get no time to reach their stalls: the episode is an error record
+    with the message, not an exception, and SUMO is closed for the next episode."""
+    import libsumo
+
+    from parksim.sumo import controller
+
+    monkeypatch.setattr(controller, "SETTLE_LIMIT_S", -1.0)
+    record = run_sumo_episode(scenario("paper_ivb"), "guarded", 0)
+    assert record.outcome == "error"
+    assert "pre-filled cars did not all get into their stalls" in record.error
+    assert record.row()["outcome"] == "error"
+    assert not libsumo.isLoaded()
+    monkeypatch.undo()
+    assert run_sumo_episode(scenario("paper_ivb"), "guarded", 0).outcome == "parked"
