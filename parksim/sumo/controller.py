@@ -175,12 +175,10 @@ class EgoRun:
 
     # --- lot state, as the ego may know it --------------------------------------------
     def counter(self) -> int:
-        """The lot's free-spot counter: spots less SUMO's parking occupancy."""
-        pa = self.api.parkingarea
-        occupied = sum(pa.getVehicleCount(a) for a in self.netmap.all_areas)
-        if self.traffic.mirror_twins:  # shadows fill the other area of a held spot
-            occupied = sum(self.traffic.spot_taken(s.id) for s in self.lot.spots)
-        return self.lot.n_spots - occupied
+        """The lot's free-spot counter: the spots with a car in neither of their two areas
+        (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
+        twin area does not count twice)."""
+        return sum(not self.traffic.spot_taken(s.id) for s in self.lot.spots)
 
     def free_spots_at(self, node: str) -> list[str]:
         return [

@@ -151,12 +151,17 @@ class Traffic:
             spot = self.netmap.spot_of_area(area)
             others = [v for v, a in self.parked_in.items() if self.netmap.spot_of_area(a) == spot]
             self.parked_in[vid] = area
-            if vid == ego:
+            if vid == ego:  # the controller booked this spot: it is the ego's
+                for other in others:  # parked in the twin area earlier in this same step
+                    self.parked_in.pop(other)
+                    self._drop_shadow(spot)
+                    self.api.vehicle.resume(other)
+                    self._reclaim(other, ego_target=spot)
                 holder = self.claims.get(spot)
-                if holder is not None and holder != ego and holder not in others:
+                if holder is not None and holder != ego:
                     self._reclaim(holder, ego_target=spot)
                 continue
-            if others:  # the ego parked there in the same step: move on
+            if others:  # the ego parked there earlier in the same step: move on
                 self.parked_in.pop(vid)
                 self.api.vehicle.resume(vid)
                 self._reclaim(vid, ego_target=spot)

@@ -74,3 +74,52 @@ def test_a_set_up_error_is_an_error_record_and_sumo_is_closed(scenario, monkeypa
     assert not libsumo.isLoaded()
     monkeypatch.undo()
     assert run_sumo_episode(scenario("paper_ivb"), "guarded", 0).outcome == "parked"
+
+
+def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
+    """A background car and the ego start parking in the two areas of one spot in the same step,
+    the background car first in SUMO's list: the ego keeps the spot it booked, the other car
+    moves on, and the counter is what the stalls hold at every step."""
+    sc = inline(SMALL, {"mode": "fixed", "free": ["r1c2u", "r1c2d", "r1c3u"]})
+    spot, twin = "r1c2u", "r1c2u.w"  # meek books r1c2u.e and starts parking at t = 25 s
+    log: dict = {"starts": [], "bad": []}
+
+    def hook(run, knowledge):
+        if knowledge.here != "entrance" or log.get("added"):
+            return
+        log["added"] = True
+        api, traffic = run.api, run.traffic
+        # a background car on the aisle's other lane, held until it reaches the twin area in
+        # the very step the ego reaches its own (found by trying the release times)
+        api.vehicle.add(
+            "a999",
+            traffic._route_id(traffic._path("r1c2.w", "leave")),
+            typeID="bg",
+            departPos="0.3",
+            departSpeed="0",
+        )
+        api.vehicle.setStop("a999", "r1c2.w", pos=0.4, laneIndex=0, duration=-1, until=23.0)
+        api.vehicle.setParkingAreaStop("a999", twin, duration=1e5)
+        traffic.claims[spot], traffic.holding["a999"] = "a999", spot
+        step = run.step
+
+        def checked_step():
+            now = step()
+            starts = api.simulation.getParkingStartingVehiclesIDList()
+            if starts:
+                log["starts"].append(tuple(starts))
+            pa = api.parkingarea
+            held = [
+                sum(pa.getVehicleCount(a) for a in run.netmap.areas_of_spot(s.id))
+                for s in run.lot.spots
+            ]
+            if max(held) > 1 or run.counter() != held.count(0):
+                log["bad"].append((now, held, run.counter()))
+            return now
+
+        run.step = checked_step
+
+    record = run_sumo_episode(sc, "meek", 0, traffic=False, on_decision=hook)
+    assert ("a999", "ego") in log["starts"], "the race did not happen: retune the release time"
+    assert record.error == "" and record.outcome == "parked" and record.parked_node == "r1c2"
+    assert log["bad"] == []
