@@ -53,6 +53,7 @@ class CostModel:
     settings: CostSettings
     edge: Mapping[tuple[str, str], float] = field(repr=False)
     terminal: Mapping[str, float] = field(repr=False)
+    target_point: tuple[float, float]  # the point J_t measures to: the door or a layout point
 
     @property
     def w_running(self) -> float:
@@ -100,4 +101,4 @@ def build_costs(lot: Lot, settings: CostSettings) -> CostModel:
     term = TERMINAL_TERMS[settings.terminal]
     edge = {(a, b): run(lot, a, b) for a, nbrs in lot.neighbors.items() for b in nbrs}
     terminal = {nid: term(lot, nid, target) for nid in lot.nodes}
-    return CostModel(settings=settings, edge=edge, terminal=terminal)
+    return CostModel(settings=settings, edge=edge, terminal=terminal, target_point=tuple(target))

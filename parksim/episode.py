@@ -101,12 +101,7 @@ def finish_record(
             cost_running=running,
             cost_terminal=costs.terminal[parked],
             cost=costs.total(running, parked),
-            walk_m=lot.distance_to(
-                parked,
-                lot.door
-                if costs.settings.target == "door"
-                else dict(lot.layout.points)[costs.settings.target],
-            ),
+            walk_m=lot.distance_to(parked, costs.target_point),
         )
         if not math.isnan(fields.get("oracle_cost", math.nan)):
             fields["regret"] = fields["cost"] - fields["oracle_cost"]
@@ -134,7 +129,7 @@ def run_graph_episode(
         occupancy=1.0 - counter / lot.n_spots if lot.n_spots else math.nan,
         oracle_cost=oracle_cost(scenario, set(free_at), counter),
     )
-    speed = scenario.episode.speed_mps or 1.0
+    speed = scenario.episode.speed_mps
     knowledge = Knowledge.at_entrance(counter)
     path = [ENTRANCE]
     times: list[float] = []

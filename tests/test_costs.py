@@ -46,3 +46,9 @@ def test_unknown_cost_terms_are_named(settings, message):
     lot = build_lot(Layout(rows=2, columns=5))
     with pytest.raises(ValueError, match=message):
         build_costs(lot, settings)
+
+
+def test_the_cost_model_carries_its_target_point():
+    lot = build_lot(Layout(rows=2, columns=5, points=(("charger", (4.0, 1.0)),)))
+    assert build_costs(lot, CostSettings()).target_point == tuple(lot.door)
+    assert build_costs(lot, CostSettings(target="charger")).target_point == (4.0, 1.0)

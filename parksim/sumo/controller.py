@@ -46,7 +46,7 @@ def step_length(scenario: Scenario, netmap: NetMap) -> float:
     """The scenario's step, halved until the shortest edge is at least 2 x speed x step long,
     so that the ego can never skip a whole edge between two steps (SUMO_NOTES gotcha 2)."""
     dt = scenario.traffic.step_length
-    speed = scenario.episode.speed_mps or 4.0
+    speed = scenario.episode.speed_mps
     while 2 * speed * dt > netmap.segment_length + 1e-9 and dt > 0.01:
         dt /= 2
     return dt
@@ -254,7 +254,7 @@ class EgoRun:
         episode = self.scenario.episode
         if not self.wait_at_gate():
             return out
-        self.insert_ego(episode.speed_mps or 4.0)
+        self.insert_ego(episode.speed_mps)
         veh = self.api.vehicle
         start_time = self.api.simulation.getTime()
         odo0 = veh.getDistance(EGO)
@@ -404,7 +404,7 @@ class EgoRun:
             if route.edges and (best is None or route.length < best[0] - 1e-9):
                 best = (route.length, area, tuple(route.edges))
         _, area, edges = best
-        self.insert_ego(episode.speed_mps or 4.0)
+        self.insert_ego(episode.speed_mps)
         veh = self.api.vehicle
         veh.setRoute(EGO, list(edges))
         veh.setParkingAreaStop(EGO, area, duration=PARK_DURATION_S)

@@ -63,12 +63,7 @@ def run_sumo_episode(
     netmap = NetMap(lot)
     files = net_for(scenario)
     dt = step_length(scenario, netmap)
-    target = (
-        lot.door
-        if ctx.costs.settings.target == "door"
-        else dict(lot.layout.points)[ctx.costs.settings.target]
-    )
-    door = door_xy(netmap, target)
+    door = door_xy(netmap, ctx.costs.target_point)
     fields = base_record(scenario, strategy, seed, "sumo", ctx.settings.solver)
     fields["sumo_version"] = sumo_version()
     free_spots = draw_free_spots(lot, scenario.occupancy, seed)
@@ -80,7 +75,7 @@ def run_sumo_episode(
         bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=strategy == REROUTE)
         run = EgoRun(api, netmap, scenario, bg, door, on_decision=on_decision, on_booked=on_booked)
         try:  # set-up errors too become an error record; open_sumo closes SUMO either way
-            bg.define_types(scenario.episode.speed_mps or 4.0)
+            bg.define_types(scenario.episode.speed_mps)
             bg.prefill(taken)
             run.settle()
             if strategy == REROUTE:
