@@ -58,6 +58,10 @@ class EpisodeResult:
     cost_terminal: float = math.nan
     oracle_cost: float = math.nan
     regret: float = math.nan
+    # metres driven from the entrance node (the gate) to where the ego stops, on both backends:
+    # the graph sums the path's edge lengths from ``entrance`` (so the entrance-to-corner edge
+    # is in); SUMO reads the odometer from the end of its ``entrance`` edge (the gate junction).
+    # cost_running stays the scenario's cost of the node path, on both backends.
     drive_m: float = 0.0
     walk_m: float = math.nan
     search_time_s: float = 0.0

@@ -234,6 +234,24 @@ class EgoRun:
             if self.step() - start > SETTLE_LIMIT_S:
                 raise RuntimeError("the ego could not be inserted at the entrance")
 
+    def _gate_odometer(self) -> float:
+        """The ego's odometer reading at the gate (the end of the ``entrance`` edge), read while
+        the ego is still on that edge: ``drive_m`` counts from there, as the graph's path does
+        from the entrance node."""
+        veh = self.api.vehicle
+        rest = self.api.lane.getLength(veh.getLaneID(EGO)) - veh.getLanePosition(EGO)
+        return veh.getDistance(EGO) + rest
+
+    def _through_gate(self, gate: list[float | None]) -> bool:
+        """Track the gate: ``gate`` holds [odometer at the gate]; set to None once passed.
+        True in the first step the ego is past the gate (the search starts then)."""
+        if gate[0] is None:
+            return False
+        if self.api.vehicle.getRoadID(EGO) == "entrance":
+            gate[0] = self._gate_odometer()
+            return False
+        return True
+
     def _finish_parked(self, start_time: float, odo0: float) -> None:
         veh = self.api.vehicle
         area = veh.getStops(EGO, 1)[0].stoppingPlaceID if veh.getStops(EGO, 1) else self.target_area
@@ -257,7 +275,8 @@ class EgoRun:
         self.insert_ego(episode.speed_mps)
         veh = self.api.vehicle
         start_time = self.api.simulation.getTime()
-        odo0 = veh.getDistance(EGO)
+        odo0 = self._gate_odometer()
+        gate: list[float | None] = [odo0]
         counter = self.counter()
         out.free_at_entry = counter
         out.free_nodes_at_entry = self.free_nodes()
@@ -327,6 +346,8 @@ class EgoRun:
             now = self.step()
             if EGO not in self.api.vehicle.getIDList():
                 raise RuntimeError(f"the ego left the network on {last_edge}")
+            if self._through_gate(gate):  # the search starts
+                start_time, odo0, gate[0] = now, gate[0], None
             if self.target is not None:
                 if veh.isStoppedParking(EGO):
                     self._finish_parked(start_time, odo0)
@@ -359,9 +380,6 @@ class EgoRun:
             node = self.netmap.node_of_edge(edge)
             if node is None:
                 continue
-            if len(out.path) == 1:  # through the gate: the search starts
-                start_time, odo0 = now, veh.getDistance(EGO)
-                elapsed = 0.0
             if node != expected:
                 raise RuntimeError(f"the ego arrived at {node}, expected {expected}")
             out.path.append(node)
@@ -410,14 +428,16 @@ class EgoRun:
         veh.setParkingAreaStop(EGO, area, duration=PARK_DURATION_S)
         self.target_area = area
         start_time = sim.getTime()
-        odo0 = veh.getDistance(EGO)
+        odo0 = self._gate_odometer()
+        gate: list[float | None] = [odo0]
         out.free_at_entry = self.counter()
         out.free_nodes_at_entry = self.free_nodes()
         last_edge = "entrance"
         reroutes = 0
-        gate = self.netmap.arrival_edge(ENTRANCE, self.lot.entrance_corner)
         while True:
             now = self.step()
+            if self._through_gate(gate):  # the search starts
+                start_time, odo0, gate[0] = now, gate[0], None
             if veh.isStoppedParking(EGO):
                 out.replans = reroutes
                 self._finish_parked(start_time, odo0)
@@ -432,8 +452,6 @@ class EgoRun:
             if edge == last_edge or edge.startswith(":"):
                 continue
             last_edge = edge
-            if edge == gate:  # through the gate: the search starts
-                start_time, odo0 = now, veh.getDistance(EGO)
             node = self.netmap.node_of_edge(edge)
             if node is not None:
                 out.path.append(node)

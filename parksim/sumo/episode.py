@@ -2,7 +2,8 @@
 
 The lot starts with the occupancy :func:`draw_free_spots` gives the seed (so with frozen traffic
 the SUMO lot is the graph lot), background traffic runs from the same seed for every strategy,
-and the record is measured in SUMO: ``drive_m`` (odometer from the gate to the stop),
+and the record is measured in SUMO: ``drive_m`` (odometer from the gate, the end of the
+``entrance`` edge, to the stop),
 ``search_time_s`` (from the gate to the stop starting, or the wait at a full gate), ``walk_m``
 (from the stall to the door, in SUMO geometry). The cost J is computed from the driven node
 path with the scenario's cost model; the oracle plans on the occupancy when the ego enters.
