@@ -35,6 +35,7 @@ EGO_TYPE = "ego"
 PARK_DURATION_S = 1e6
 SETTLE_LIMIT_S = 60.0  # at most this long to get the pre-filled cars into their stalls
 SEARCH_LIMIT_S = 3600.0  # simulated search time before an episode ends as timeout
+DECISION_LIMIT = 1000  # decisions at one instant without a move: only a livelock gets there
 
 
 class SumoUnavailable(BadInput):
@@ -45,7 +46,7 @@ def step_length(scenario: Scenario, netmap: NetMap) -> float:
     """The scenario's step, halved until the shortest edge is at least 2 x speed x step long,
     so that the ego can never skip a whole edge between two steps (SUMO_NOTES gotcha 2)."""
     dt = scenario.traffic.step_length
-    speed = scenario.episode.speed_mps or 4.0
+    speed = scenario.episode.speed_mps
     while 2 * speed * dt > netmap.segment_length + 1e-9 and dt > 0.01:
         dt /= 2
     return dt
@@ -174,12 +175,10 @@ class EgoRun:
 
     # --- lot state, as the ego may know it --------------------------------------------
     def counter(self) -> int:
-        """The lot's free-spot counter: spots less SUMO's parking occupancy."""
-        pa = self.api.parkingarea
-        occupied = sum(pa.getVehicleCount(a) for a in self.netmap.all_areas)
-        if self.traffic.mirror_twins:  # shadows fill the other area of a held spot
-            occupied = sum(self.traffic.spot_taken(s.id) for s in self.lot.spots)
-        return self.lot.n_spots - occupied
+        """The lot's free-spot counter: the spots with a car in neither of their two areas
+        (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
+        twin area does not count twice)."""
+        return sum(not self.traffic.spot_taken(s.id) for s in self.lot.spots)
 
     def free_spots_at(self, node: str) -> list[str]:
         return [
@@ -235,6 +234,24 @@ class EgoRun:
             if self.step() - start > SETTLE_LIMIT_S:
                 raise RuntimeError("the ego could not be inserted at the entrance")
 
+    def _gate_odometer(self) -> float:
+        """The ego's odometer reading at the gate (the end of the ``entrance`` edge), read while
+        the ego is still on that edge: ``drive_m`` counts from there, as the graph's path does
+        from the entrance node."""
+        veh = self.api.vehicle
+        rest = self.api.lane.getLength(veh.getLaneID(EGO)) - veh.getLanePosition(EGO)
+        return veh.getDistance(EGO) + rest
+
+    def _through_gate(self, gate: list[float | None]) -> bool:
+        """Track the gate: ``gate`` holds [odometer at the gate]; set to None once passed.
+        True in the first step the ego is past the gate (the search starts then)."""
+        if gate[0] is None:
+            return False
+        if self.api.vehicle.getRoadID(EGO) == "entrance":
+            gate[0] = self._gate_odometer()
+            return False
+        return True
+
     def _finish_parked(self, start_time: float, odo0: float) -> None:
         veh = self.api.vehicle
         area = veh.getStops(EGO, 1)[0].stoppingPlaceID if veh.getStops(EGO, 1) else self.target_area
@@ -255,10 +272,11 @@ class EgoRun:
         episode = self.scenario.episode
         if not self.wait_at_gate():
             return out
-        self.insert_ego(episode.speed_mps or 4.0)
+        self.insert_ego(episode.speed_mps)
         veh = self.api.vehicle
         start_time = self.api.simulation.getTime()
-        odo0 = veh.getDistance(EGO)
+        odo0 = self._gate_odometer()
+        gate: list[float | None] = [odo0]
         counter = self.counter()
         out.free_at_entry = counter
         out.free_nodes_at_entry = self.free_nodes()
@@ -269,9 +287,17 @@ class EgoRun:
         edge = "entrance"
 
         def decide(knowledge: Knowledge, edge: str) -> tuple[Knowledge, str | None, bool]:
-            """One decision: (knowledge, the next node or None, whether the lap gave out)."""
+            """Ask the planner until it gives a move, a park that books, or the lap gives out.
+
+            Returns (knowledge, the next node or None, whether the lap gave out). A park that
+            cannot be booked (the spots were taken, or the ego can no longer stop for them) is a
+            replan: the ego senses again what it can still book here, reads the counter again,
+            and the planner decides once more. A complete lap starts a new one (the patience
+            clock runs from the first); only a planner that never moves is an error.
+            """
             nonlocal lap_done_at
-            for _ in range(3):
+            unbookable: set[str] = set()  # where a park failed at this instant
+            for _ in range(DECISION_LIMIT):
                 if self.on_decision is not None:
                     self.on_decision(self, knowledge)
                 decision = timed_decide(planner, knowledge, rng, out.times)
@@ -280,14 +306,15 @@ class EgoRun:
                 if decision.park:
                     if self.book(knowledge.here, edge):
                         return knowledge, None, False
-                    if not self.free_spots_at(knowledge.here) and hasattr(planner, "free_nodes"):
+                    out.replans += 1
+                    unbookable.add(knowledge.here)
+                    if hasattr(planner, "free_nodes"):
                         # the oracle's truth (taken at entry) is out of date here: it sees so
                         planner.free_nodes = frozenset(planner.free_nodes) - {knowledge.here}
-                        out.replans += 1
+                    # book() tried every free spot here: none is left that the ego can stop for
                     knowledge = knowledge.sense_again(
-                        len(self.free_spots_at(knowledge.here)),
-                        self.api.simulation.getTime() - start_time,
-                    )
+                        0, self.api.simulation.getTime() - start_time
+                    ).with_counter(self.counter())
                     continue
                 if decision.next is not None:
                     veh.setRoute(
@@ -300,10 +327,13 @@ class EgoRun:
                 if lap_done_at is None:
                     lap_done_at = self.api.simulation.getTime()
                 out.laps += 1
-                knowledge = knowledge.new_lap()
+                knowledge = knowledge.new_lap().with_counter(self.counter())
                 if hasattr(planner, "free_nodes"):  # the oracle looks again, as at the entry
-                    planner.free_nodes = self.free_nodes()
-            raise RuntimeError(f"no decision possible at {knowledge.here}")
+                    planner.free_nodes = self.free_nodes() - unbookable
+            raise RuntimeError(
+                f"the planner gave no move in {DECISION_LIMIT} decisions at {knowledge.here}"
+                " (a livelock)"
+            )
 
         knowledge, expected, gave_out = decide(knowledge, edge)
         last_edge = edge
@@ -316,6 +346,8 @@ class EgoRun:
             now = self.step()
             if EGO not in self.api.vehicle.getIDList():
                 raise RuntimeError(f"the ego left the network on {last_edge}")
+            if self._through_gate(gate):  # the search starts
+                start_time, odo0, gate[0] = now, gate[0], None
             if self.target is not None:
                 if veh.isStoppedParking(EGO):
                     self._finish_parked(start_time, odo0)
@@ -348,9 +380,6 @@ class EgoRun:
             node = self.netmap.node_of_edge(edge)
             if node is None:
                 continue
-            if len(out.path) == 1:  # through the gate: the search starts
-                start_time, odo0 = now, veh.getDistance(EGO)
-                elapsed = 0.0
             if node != expected:
                 raise RuntimeError(f"the ego arrived at {node}, expected {expected}")
             out.path.append(node)
@@ -393,20 +422,22 @@ class EgoRun:
             if route.edges and (best is None or route.length < best[0] - 1e-9):
                 best = (route.length, area, tuple(route.edges))
         _, area, edges = best
-        self.insert_ego(episode.speed_mps or 4.0)
+        self.insert_ego(episode.speed_mps)
         veh = self.api.vehicle
         veh.setRoute(EGO, list(edges))
         veh.setParkingAreaStop(EGO, area, duration=PARK_DURATION_S)
         self.target_area = area
         start_time = sim.getTime()
-        odo0 = veh.getDistance(EGO)
+        odo0 = self._gate_odometer()
+        gate: list[float | None] = [odo0]
         out.free_at_entry = self.counter()
         out.free_nodes_at_entry = self.free_nodes()
         last_edge = "entrance"
         reroutes = 0
-        gate = self.netmap.arrival_edge(ENTRANCE, self.lot.entrance_corner)
         while True:
             now = self.step()
+            if self._through_gate(gate):  # the search starts
+                start_time, odo0, gate[0] = now, gate[0], None
             if veh.isStoppedParking(EGO):
                 out.replans = reroutes
                 self._finish_parked(start_time, odo0)
@@ -421,8 +452,6 @@ class EgoRun:
             if edge == last_edge or edge.startswith(":"):
                 continue
             last_edge = edge
-            if edge == gate:  # through the gate: the search starts
-                start_time, odo0 = now, veh.getDistance(EGO)
             node = self.netmap.node_of_edge(edge)
             if node is not None:
                 out.path.append(node)

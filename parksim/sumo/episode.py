@@ -2,7 +2,8 @@
 
 The lot starts with the occupancy :func:`draw_free_spots` gives the seed (so with frozen traffic
 the SUMO lot is the graph lot), background traffic runs from the same seed for every strategy,
-and the record is measured in SUMO: ``drive_m`` (odometer from the gate to the stop),
+and the record is measured in SUMO: ``drive_m`` (odometer from the gate, the end of the
+``entrance`` edge, to the stop),
 ``search_time_s`` (from the gate to the stop starting, or the wait at a full gate), ``walk_m``
 (from the stall to the door, in SUMO geometry). The cost J is computed from the driven node
 path with the scenario's cost model; the oracle plans on the occupancy when the ego enters.
@@ -63,12 +64,7 @@ def run_sumo_episode(
     netmap = NetMap(lot)
     files = net_for(scenario)
     dt = step_length(scenario, netmap)
-    target = (
-        lot.door
-        if ctx.costs.settings.target == "door"
-        else dict(lot.layout.points)[ctx.costs.settings.target]
-    )
-    door = door_xy(netmap, target)
+    door = door_xy(netmap, ctx.costs.target_point)
     fields = base_record(scenario, strategy, seed, "sumo", ctx.settings.solver)
     fields["sumo_version"] = sumo_version()
     free_spots = draw_free_spots(lot, scenario.occupancy, seed)
@@ -78,12 +74,11 @@ def run_sumo_episode(
         files, dt, seed, gui=gui, rerouter=strategy == REROUTE, use_traci=use_traci
     ) as api:
         bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=strategy == REROUTE)
-        speed = scenario.episode.speed_mps or 4.0
-        bg.define_types(speed)
-        bg.prefill(taken)
         run = EgoRun(api, netmap, scenario, bg, door, on_decision=on_decision, on_booked=on_booked)
-        run.settle()
-        try:
+        try:  # set-up errors too become an error record; open_sumo closes SUMO either way
+            bg.define_types(scenario.episode.speed_mps)
+            bg.prefill(taken)
+            run.settle()
             if strategy == REROUTE:
                 out = run.run_reroute()
             else:
