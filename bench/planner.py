@@ -85,6 +85,7 @@ def time_decisions(ctx: PlanContext, strategy: str, states: list, repeat: int) -
     times = []
     for knowledge in states:
         for _ in range(repeat):
+            ctx.geo.searches.clear()  # time cold decisions: no search reused from a former one
             start = time.perf_counter()
             planner.decide(knowledge, rng)
             times.append((time.perf_counter() - start) * 1000.0)

@@ -137,6 +137,7 @@ def run_graph_episode(
     if counter == 0:  # nothing will change on a static lot: wait out the patience, give up
         fields.update(outcome="no_spot", search_time_s=scenario.episode.patience_s)
         return finish_record(scenario, fields, path, None, times)
+    driven = 0.0  # metres from the entrance, for the time stamps of what the ego senses
     for cycle in range(1, scenario.episode.max_cycles + 1):
         if on_cycle is not None:
             on_cycle(knowledge)
@@ -160,9 +161,11 @@ def run_graph_episode(
                 f"{strategy} chose {decision.next} from {knowledge.here}, which is not an"
                 " admissible move"
             )
+        driven += lot.edge_length(knowledge.here, decision.next)
         path.append(decision.next)
-        elapsed = sum(lot.edge_length(a, b) for a, b in zip(path, path[1:], strict=False)) / speed
-        knowledge = knowledge.arrive(decision.next, free_at.get(decision.next, 0), counter, elapsed)
+        knowledge = knowledge.arrive(
+            decision.next, free_at.get(decision.next, 0), counter, driven / speed
+        )
     fields.update(outcome="timeout")
     record = finish_record(scenario, fields, path, None, times)
     record.search_time_s = record.drive_m / speed
