@@ -72,6 +72,26 @@ def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
     raise BadInput(f"{where}: expected one of {', '.join(allowed)}, got {name!r}{why}")
 
 
+def _tracer(args: argparse.Namespace, scenario):
+    """Print each decision: where, what was sensed, the counter, n_a, and the values."""
+    if args.backend != "graph":
+        raise BadInput("--trace: expected the graph backend, got --backend sumo")
+    lot = scenario.lot()
+    print(f"{'k':>3}  {'at':<9} {'free':>4} {'counter':>7} {'n_a':>4}  {'decision':<12} values")
+    cycle = iter(range(1, 10**9))
+
+    def trace(knowledge, decision) -> None:
+        values = ", ".join(f"{m} {v:.2f}" for m, v in decision.values.items())
+        what = "park" if decision.park else f"-> {decision.next}" if decision.next else "stop"
+        here = f"; park here {decision.park_cost:.2f}" if decision.park_cost is not None else ""
+        print(
+            f"{next(cycle):>3}  {knowledge.here:<9} {knowledge.free_here():>4}"
+            f" {knowledge.counter:>7} {knowledge.n_available(lot):>4}  {what:<12} {values}{here}"
+        )
+
+    return trace
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from parksim.episode import run_episode
     from parksim.planners import SOLVERS
@@ -84,7 +104,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
     _check_run_strategy(args, scenario)
-    options = {"gui": True} if getattr(args, "gui", False) else {}
+    options: dict = {"gui": True} if getattr(args, "gui", False) else {}
+    if args.trace:
+        options["on_decision"] = _tracer(args, scenario)
     try:
         record = run_episode(
             scenario, args.strategy, args.seed, args.backend, args.solver, **options
@@ -140,6 +162,9 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
     run.add_argument("--backend", choices=("graph", "sumo"), default="graph")
     run.add_argument("--gui", action="store_true", help="sumo backend: watch in sumo-gui (traci)")
     run.add_argument("--json", action="store_true", help="print the result record as JSON")
+    run.add_argument(
+        "--trace", action="store_true", help="print every decision with its worst-case values"
+    )
     run.add_argument("--plot", metavar="FILE.png", help="draw the lot, the path and the spot")
     run.set_defaults(func=cmd_run)
 

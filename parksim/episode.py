@@ -17,7 +17,7 @@ from parksim import __version__
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE
 from parksim.occupancy import PLANNER_STREAM, draw_free_spots, free_per_node, stream
-from parksim.planners import Planner, check_strategy, make_planner
+from parksim.planners import Decision, Planner, check_strategy, make_planner
 from parksim.planners.oracle import OraclePlanner
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario
@@ -41,7 +41,7 @@ def run_episode(
     strategy = strategy or scenario.strategy
     if backend == "graph":
         check_strategy(strategy)
-        return run_graph_episode(scenario, strategy, seed, solver)
+        return run_graph_episode(scenario, strategy, seed, solver, options.get("on_decision"))
     if backend == "sumo":
         from parksim.sumo.episode import run_sumo_episode
 
@@ -113,9 +113,12 @@ def run_graph_episode(
     strategy: str,
     seed: int,
     solver: str | None = None,
-    on_cycle: Callable[[Knowledge], None] | None = None,
+    on_decision: Callable[[Knowledge, Decision], None] | None = None,
 ) -> EpisodeResult:
-    """One episode on the planner's graph with the scenario's (static) occupancy."""
+    """One episode on the planner's graph with the scenario's (static) occupancy.
+
+    ``on_decision(knowledge, decision)`` is called after every decision (``parksim run --trace``).
+    """
     ctx = scenario.context(solver)
     lot = ctx.lot
     free_spots = draw_free_spots(lot, scenario.occupancy, seed)
@@ -139,9 +142,9 @@ def run_graph_episode(
         return finish_record(scenario, fields, path, None, times)
     driven = 0.0  # metres from the entrance, for the time stamps of what the ego senses
     for cycle in range(1, scenario.episode.max_cycles + 1):
-        if on_cycle is not None:
-            on_cycle(knowledge)
         decision = timed_decide(planner, knowledge, rng, times)
+        if on_decision is not None:
+            on_decision(knowledge, decision)
         approximate |= decision.approximate
         fields.update(cycles=cycle, approximate=approximate)
         if decision.park:
