@@ -28,3 +28,19 @@ def slow_episode(scenario, strategy, seed, backend="graph", solver=None, **optio
 
     time.sleep(0.02)
     return run_episode(scenario, strategy, seed, backend, solver, **options)
+
+
+def kill_sumo_in_one_episode(scenario, strategy, seed, backend="sumo", solver=None, **options):
+    """In one episode, kill the worker (and the libsumo simulation inside it) mid-search."""
+    if strategy == CRASH_STRATEGY and seed == CRASH_SEED:
+        import signal
+
+        import libsumo
+
+        def die(run, knowledge):
+            if len(knowledge.path) >= 3:
+                assert libsumo.simulation.getTime() > 0  # SUMO is running this episode
+                os.kill(os.getpid(), signal.SIGKILL)
+
+        options["on_decision"] = die
+    return run_episode(scenario, strategy, seed, backend, solver, **options)

@@ -32,3 +32,26 @@ def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
     assert (frame["sumo_version"] != "").all()
     assert (frame["drive_m"] >= 0).all()
     assert run_sweep(plan, out, resume=True).ran == 0
+
+
+@pytest.mark.sumo
+def test_a_worker_whose_sumo_is_killed_mid_episode_is_an_error_row(tmp_path):
+    from tests.experiments.sweep_faulty import CRASH_SEED, CRASH_STRATEGY, kill_sumo_in_one_episode
+
+    plan = plan_sweep(
+        ROOT / "scenarios" / "paper_iva.toml",
+        strategies=f"prudent,{CRASH_STRATEGY}",
+        seeds="4",
+        occupancies=[0.8],
+        backend="sumo",
+        workers=2,
+    )
+    out = tmp_path / "sumo.csv"
+    report = run_sweep(plan, out, episode_fn=kill_sumo_in_one_episode)
+    frame = read_results(out)
+    assert len(frame) == report.planned == 8
+    errors = frame[frame["outcome"] == "error"]
+    assert list(zip(errors["strategy"], errors["seed"], strict=True)) == [
+        (CRASH_STRATEGY, CRASH_SEED)
+    ]
+    assert (frame.drop(errors.index)["outcome"] == "parked").all()
