@@ -89,6 +89,23 @@ def _enumerated_values(
     return traversals, secure, guarded
 
 
+def _direction_decision(
+    ctx: PlanContext, knowledge: Knowledge, values_of, approximate: bool = False
+) -> Decision:
+    """The guarded rule: the direction of least value; park when parking here is not dearer.
+
+    ``values_of(moves)`` gives each completable direction's value.
+    """
+    moves = directions(ctx.lot, knowledge, ctx.costs)
+    park_cost = _park_cost(ctx, knowledge)
+    if not moves:
+        return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
+    values = values_of(moves)
+    best = _best(values, moves)
+    park = park_cost < INF and not_above(park_cost, values[best])
+    return Decision(park, None if park else best, values, _finite(park_cost), approximate)
+
+
 @dataclass
 class GuardedPlanner:
     """Guarded strategy (eq. 6): the lot answers each direction, then the car answers the lot."""
@@ -98,20 +115,15 @@ class GuardedPlanner:
 
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         ctx = self.ctx
-        moves = directions(ctx.lot, knowledge, ctx.costs)
-        park_cost = _park_cost(ctx, knowledge)
-        if not moves:
-            return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
         solver = ctx.settings.solver
         if solver == "exact":
-            values = exact_guarded(ctx, knowledge, moves)
-        else:
+            return _direction_decision(ctx, knowledge, lambda m: exact_guarded(ctx, knowledge, m))
+
+        def enumerated_values(moves: list[str]) -> dict[str, float]:
             _, _, values = _enumerated_values(ctx, knowledge, rng if solver == "sampled" else None)
-            values = {m: values.get(m, INF) for m in moves}
-        best = _best(values, moves)
-        park = park_cost < INF and not_above(park_cost, values[best])
-        approximate = solver == "sampled"
-        return Decision(park, None if park else best, values, _finite(park_cost), approximate)
+            return {m: values.get(m, INF) for m in moves}
+
+        return _direction_decision(ctx, knowledge, enumerated_values, solver == "sampled")
 
 
 @dataclass
@@ -165,14 +177,7 @@ class ExpectedPlanner:
 
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
         ctx = self.ctx
-        moves = directions(ctx.lot, knowledge, ctx.costs)
-        park_cost = _park_cost(ctx, knowledge)
-        if not moves:
-            return Decision(park=park_cost < INF, next=None, park_cost=_finite(park_cost))
-        values = expected_guarded(ctx, knowledge, moves)
-        best = _best(values, moves)
-        park = park_cost < INF and not_above(park_cost, values[best])
-        return Decision(park, None if park else best, values, _finite(park_cost))
+        return _direction_decision(ctx, knowledge, lambda m: expected_guarded(ctx, knowledge, m))
 
 
 def _finite(value: float) -> float | None:

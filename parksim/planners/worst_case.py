@@ -48,21 +48,27 @@ def _unvisited(ctx: PlanContext, knowledge: Knowledge) -> np.ndarray:
     return np.array([geo.index[n] for n in knowledge.unvisited_spot_nodes(ctx.lot)], dtype=np.int64)
 
 
+def direction_costs(ctx: PlanContext, knowledge: Knowledge, move: str) -> np.ndarray:
+    """``c*_g`` over the unvisited spot nodes: the least cost of parking at each one over the
+    traversals that start with ``move`` (``w_r`` x the cheapest admissible walk + ``w_t J_t``)."""
+    lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
+    row = lot.aisle_of(move)
+    blocked = knowledge.blocked_aisles(lot)
+    if row is not None:
+        blocked |= {row}
+    idx = _unvisited(ctx, knowledge)
+    run = reach(geo, knowledge.here, move, blocked, base=costs.edge[(knowledge.here, move)])
+    return costs.w_running * run.costs()[idx] + costs.w_terminal * geo.terminal[idx]
+
+
 def exact_guarded(ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]) -> dict[str, float]:
     """``Jbar(g)`` for each direction ``g`` by the closed form (SPEC section 5)."""
-    lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
-    here = knowledge.here
-    visited = knowledge.blocked_aisles(lot)
-    idx = _unvisited(ctx, knowledge)
-    n_available = knowledge.n_available(lot)
-    values: dict[str, float] = {}
-    for move in moves:
-        row = lot.aisle_of(move)
-        blocked = visited | {row} if row is not None else visited
-        run = reach(geo, here, move, blocked, base=costs.edge[(here, move)]).costs()[idx]
-        total = costs.w_running * run + costs.w_terminal * geo.terminal[idx]
-        values[move] = float(fill_values(total, geo.capacity[idx], n_available)[0])
-    return values
+    capacity = ctx.geo.capacity[_unvisited(ctx, knowledge)]
+    n_available = knowledge.n_available(ctx.lot)
+    return {
+        move: float(fill_values(direction_costs(ctx, knowledge, move), capacity, n_available)[0])
+        for move in moves
+    }
 
 
 def action_values(
@@ -135,16 +141,9 @@ def expected_guarded(
     ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]
 ) -> dict[str, float]:
     """Per direction, the expected best cost over the group's reach under uniform occupancy."""
-    lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
-    here = knowledge.here
-    blocked_now = knowledge.blocked_aisles(lot)
-    idx = _unvisited(ctx, knowledge)
-    n_available = knowledge.n_available(lot)
-    values: dict[str, float] = {}
-    for move in moves:
-        row = lot.aisle_of(move)
-        blocked = blocked_now | {row} if row is not None else blocked_now
-        run = reach(geo, here, move, blocked, base=costs.edge[(here, move)]).costs()[idx]
-        total = costs.w_running * run + costs.w_terminal * geo.terminal[idx]
-        values[move] = expected_fill(total, geo.capacity[idx], n_available)
-    return values
+    capacity = ctx.geo.capacity[_unvisited(ctx, knowledge)]
+    n_available = knowledge.n_available(ctx.lot)
+    return {
+        move: expected_fill(direction_costs(ctx, knowledge, move), capacity, n_available)
+        for move in moves
+    }

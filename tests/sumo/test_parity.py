@@ -8,7 +8,16 @@ from parksim.episode import run_episode
 
 pytestmark = pytest.mark.sumo
 
-STRATEGIES = ["guarded", "secure", "prudent", "meek", "oracle", "optimistic", "pick-a-row"]
+STRATEGIES = [
+    "guarded",
+    "secure",
+    "expected",
+    "prudent",
+    "meek",
+    "oracle",
+    "optimistic",
+    "pick-a-row",
+]
 CASES = [("paper_iva", 0), ("paper_ivb", 0), ("paper_ivc", 0), ("paper_ivc", 1), ("paper_ivc", 2)]
 
 
