@@ -101,4 +101,9 @@ def build_costs(lot: Lot, settings: CostSettings) -> CostModel:
     term = TERMINAL_TERMS[settings.terminal]
     edge = {(a, b): run(lot, a, b) for a, nbrs in lot.neighbors.items() for b in nbrs}
     terminal = {nid: term(lot, nid, target) for nid in lot.nodes}
-    return CostModel(settings=settings, edge=edge, terminal=terminal, target_point=tuple(target))
+    return CostModel(
+        settings=settings,
+        edge=edge,
+        terminal=terminal,
+        target_point=(float(target[0]), float(target[1])),
+    )

@@ -256,9 +256,9 @@ class Lot:
         if not unvisited:
             return True
         node = self.nodes[cur]
-        if node.kind != "connector" or not self.heading_is_vertical(prev, cur):
+        if prev is None or node.kind != "connector" or not self.heading_is_vertical(prev, cur):
             return True
-        step = node.row - self.nodes[prev].row  # +1 heading down, -1 heading up  # type: ignore[index]
+        step = node.row - self.nodes[prev].row  # +1 heading down, -1 heading up
         return any((a - node.row) * step >= 0 for a in unvisited)
 
 

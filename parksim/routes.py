@@ -17,6 +17,7 @@ import heapq
 import math
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -63,7 +64,7 @@ class AisleGeometry:
 
 def _transitions(geo: AisleGeometry, cur: str, prev: str | None) -> tuple[tuple, ...]:
     lot, costs = geo.lot, geo.costs
-    out = []
+    out: list[tuple] = []
     node = lot.nodes[cur]
     for nxt in lot.next_nodes(prev, cur):
         nnode = lot.nodes[nxt]
@@ -191,11 +192,11 @@ class Reach:
         return walk
 
 
-def _expand_chain(lot: Lot, chain: object) -> list[str]:
+def _expand_chain(lot: Lot, chain: Any) -> list[str]:
     """Turn a predecessor chain into the node list, start first."""
     pieces: list[list[str]] = []
     while chain is not None:
-        kind, payload, parent = chain  # type: ignore[misc]
+        kind, payload, parent = chain  # type: ignore[misc]  # (kind, payload, parent chain)
         if kind == "aisle":
             pieces.append(_aisle_span(lot, *payload))
         else:

@@ -100,7 +100,7 @@ def aisle_orders(lot: Lot, knowledge: Knowledge) -> list[tuple[int, ...]]:
     unvisited = knowledge.unvisited_aisles(lot)
     if not unvisited:
         return [()]
-    orders = []
+    orders: list[tuple[int, ...]] = []
     for first in _first_aisles(lot, knowledge, unvisited):
         rest = sorted(unvisited - {first})
         orders.extend((first, *perm) for perm in itertools.permutations(rest))

@@ -84,8 +84,8 @@ def action_values(
     return fill_values(total, geo.capacity[idx], knowledge.n_available(ctx.lot))
 
 
-def group_min(values: np.ndarray, groups: Sequence[str]) -> dict[str, float]:
-    out: dict[str, float] = defaultdict(lambda: INF)
+def group_min(values: np.ndarray, groups: Sequence[str | None]) -> dict[str | None, float]:
+    out: dict[str | None, float] = defaultdict(lambda: INF)
     for value, group in zip(values, groups, strict=True):
         out[group] = min(out[group], float(value))
     return dict(out)

@@ -19,6 +19,7 @@ import os
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -158,7 +159,7 @@ DecisionHook = Callable[["EgoRun", Knowledge], None]
 class EgoRun:
     """One ego in one running simulation (with its background traffic)."""
 
-    api: object
+    api: Any  # libsumo or traci: the same API
     netmap: NetMap
     scenario: Scenario
     traffic: Traffic

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -44,7 +45,7 @@ def sumo_errors(api) -> tuple[type[BaseException], ...]:
 class Traffic:
     """Owns every background car; ``ego`` is told about through :meth:`ego_parked`."""
 
-    api: object  # libsumo or traci
+    api: Any  # libsumo or traci: the same API
     netmap: NetMap
     settings: TrafficSettings
     seed: int
