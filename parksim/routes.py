@@ -9,6 +9,10 @@ The search is over (node, previous node) states and does not remember the aisles
 used. That is exact as long as no relaxation would re-enter an aisle the walk already drove;
 when one would, :func:`reach` says so and redoes the search with the used aisles in the state
 (:func:`_reach_tracking_aisles`), which is exact always.
+
+A walk to a spot node never strands the car: it drives on to the far end of that aisle, where
+it may turn up or down towards any aisle left, so every such walk starts some full admissible
+traversal, and the cheapest walk's cost is the group's ``d_g`` of SPEC section 5.
 """
 
 from __future__ import annotations
