@@ -147,3 +147,30 @@ def test_planner_settings_reach_the_planners():
             "guarded",
             PlanContext(lot, build_costs(lot, CostSettings()), PlannerSettings(solver="magic")),
         )
+
+
+def test_secure_beyond_six_aisles_samples_its_traversals_and_says_so():
+    from parksim.costs import CostSettings, build_costs
+    from parksim.lot import Layout, build_lot
+
+    lot = build_lot(Layout(rows=8, columns=5))
+    ctx = PlanContext(lot, build_costs(lot, CostSettings()), PlannerSettings())
+    at_corner = Knowledge.at_entrance(5).arrive(lot.entrance_corner, 0, 5)
+    assert act.count_vehicle_actions(lot, at_corner) == math.factorial(8)
+    decision = make_planner("secure", ctx).decide(at_corner, np.random.default_rng(0))
+    assert decision.approximate and decision.next in directions(lot, at_corner)
+    six = build_lot(Layout(rows=6, columns=5))
+    ctx6 = PlanContext(six, build_costs(six, CostSettings()), PlannerSettings())
+    k6 = Knowledge.at_entrance(5).arrive(six.entrance_corner, 0, 5)
+    assert not make_planner("secure", ctx6).decide(k6, np.random.default_rng(0)).approximate
+
+
+def test_enumerate_refuses_too_many_traversals_by_name():
+    from parksim.costs import CostSettings, build_costs
+    from parksim.lot import Layout, build_lot
+
+    lot = build_lot(Layout(rows=8, columns=4))
+    ctx = PlanContext(lot, build_costs(lot, CostSettings()), PlannerSettings(solver="enumerate"))
+    at_corner = Knowledge.at_entrance(1).arrive(lot.entrance_corner, 0, 1)
+    with pytest.raises(act.ActionSpaceTooLarge, match="A_v has 40320 traversals"):
+        make_planner("guarded", ctx).decide(at_corner, np.random.default_rng(0))
