@@ -265,6 +265,12 @@ class EgoRun:
         x, y = veh.getPosition(EGO)
         self.out.walk_m = math.dist((x, y), self.door_xy)
 
+    def _finish_timeout(self, elapsed: float, odo0: float) -> Outcome:
+        self.out.outcome = "timeout"
+        self.out.search_time_s = elapsed
+        self.out.drive_m = self.api.vehicle.getDistance(EGO) - odo0
+        return self.out
+
     # --- the planner-driven ego -------------------------------------------------------
     def run_planner(
         self, make: Callable[[frozenset[str]], Planner], rng: np.random.Generator, timed_decide
@@ -364,11 +370,8 @@ class EgoRun:
                     knowledge, expected, gave_out = decide(knowledge, last_edge)
                     continue
             elapsed = now - start_time
-            if out.cycles >= episode.max_cycles or elapsed > SEARCH_LIMIT_S:
-                out.outcome = "timeout"
-                out.search_time_s = elapsed
-                out.drive_m = veh.getDistance(EGO) - odo0
-                return out
+            if elapsed > SEARCH_LIMIT_S:
+                return self._finish_timeout(elapsed, odo0)
             if lap_done_at is not None and now - lap_done_at > episode.patience_s:
                 out.outcome = "no_spot"
                 out.search_time_s = elapsed
@@ -384,6 +387,8 @@ class EgoRun:
             if node != expected:
                 raise RuntimeError(f"the ego arrived at {node}, expected {expected}")
             out.path.append(node)
+            if out.cycles >= episode.max_cycles:  # a decision is due here, and none is left
+                return self._finish_timeout(elapsed, odo0)
             knowledge = knowledge.arrive(
                 node, len(self.free_spots_at(node)), self.counter(), elapsed
             )
