@@ -131,6 +131,7 @@ def run_graph_episode(
         free_at_entry=counter,
         occupancy=1.0 - counter / lot.n_spots if lot.n_spots else math.nan,
         oracle_cost=oracle_cost(scenario, set(free_at), counter),
+        laps=1,  # a static lot: nothing to find on a second lap
     )
     speed = scenario.episode.speed_mps
     knowledge = Knowledge.at_entrance(counter)

@@ -26,6 +26,7 @@ COLUMNS = (
     "search_time_s",
     "cycles",
     "replans",
+    "laps",
     "planner_ms_mean",
     "planner_ms_max",
     "approximate",
@@ -67,6 +68,9 @@ class EpisodeResult:
     search_time_s: float = 0.0
     cycles: int = 0
     replans: int = 0
+    # laps driven: 1, plus one for each new lap the ego began after driving every aisle without
+    # parking (only in SUMO with moving traffic; a static lot ends at the first lap's end)
+    laps: int = 1
     planner_ms_mean: float = 0.0
     planner_ms_max: float = 0.0
     approximate: bool = False

@@ -104,6 +104,7 @@ def _record(scenario: Scenario, fields: dict, out: Outcome) -> EpisodeResult:
         outcome=out.outcome,
         cycles=out.cycles,
         replans=out.replans,
+        laps=out.laps,
         approximate=out.approximate,
         error=out.error,
     )

@@ -38,6 +38,7 @@ def test_frozen_sumo_parks_where_the_graph_parks(name, seed, strategy, scenario)
     assert sumo.oracle_cost == pytest.approx(graph.oracle_cost)
     assert sumo.cycles == graph.cycles
     assert sumo.replans == 0
+    assert sumo.laps == graph.laps == 1
     assert sumo.backend == "sumo" and sumo.sumo_version
     assert sumo.drive_m > 0 and sumo.search_time_s > 0 and sumo.walk_m > 0
 

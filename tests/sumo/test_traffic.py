@@ -173,5 +173,6 @@ def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
     assert record.error == "" and record.outcome == "no_spot"
     assert record.free_at_entry == 1
     assert len(set(laps)) >= 2, "a new lap should have started"
+    assert record.laps == len(set(laps)) and record.row()["laps"] == record.laps
     assert record.search_time_s > 30.0
     assert record.row()["outcome"] == "no_spot"
