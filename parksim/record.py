@@ -66,6 +66,10 @@ class EpisodeResult:
     drive_m: float = 0.0
     walk_m: float = math.nan
     search_time_s: float = 0.0
+    # decision points: the entrance and every node the ego entered and was asked to decide at,
+    # whatever the strategy (sumo-reroute: the entrance and every node it entered; SUMO's
+    # rerouter may re-decide there). A re-decision at the same node (a replan, a new lap begun
+    # there) is not a new cycle; ``replans`` and ``laps`` count those. ``max_cycles`` bounds it.
     cycles: int = 0
     replans: int = 0
     # laps driven: 1, plus one for each new lap the ego began after driving every aisle without

@@ -6,7 +6,9 @@ nothing else from SUMO. The controller then books the stop (``setParkingAreaStop
 area of this edge) or extends the route to the next node. A target taken before the ego gets
 there leads to a new decision at once (a *replan*), never to a car waiting in the aisle.
 
-The ``sumo-reroute`` baseline instead leaves the ego to SUMO's own ``parkingAreaReroute``.
+The ``sumo-reroute`` baseline instead leaves the ego to SUMO's own ``parkingAreaReroute``,
+and is measured by the same rules: a cycle per node entered, the cycle limit, and giving up
+(``no_spot``) a patience after a lap of every aisle without parking.
 
 SUMO runs in-process through libsumo; ``gui=True`` runs sumo-gui through traci instead. Either
 way the simulation is closed in ``finally``: a second libsumo ``start()`` would silently restart.
@@ -164,7 +166,8 @@ class EgoRun:
     scenario: Scenario
     traffic: Traffic
     door_xy: tuple[float, float]
-    on_decision: DecisionHook | None = None  # called at every decision, after sensing
+    # called at every decision, after sensing (sumo-reroute: at every node the ego enters)
+    on_decision: DecisionHook | None = None
     on_booked: Callable[[EgoRun, str], None] | None = None  # called when a stop is booked
 
     def __post_init__(self) -> None:
@@ -308,7 +311,6 @@ class EgoRun:
                 if self.on_decision is not None:
                     self.on_decision(self, knowledge)
                 decision = timed_decide(planner, knowledge, rng, out.times)
-                out.cycles += 1
                 out.approximate |= decision.approximate
                 if decision.park:
                     if self.book(knowledge.here, edge):
@@ -342,6 +344,7 @@ class EgoRun:
                 " (a livelock)"
             )
 
+        out.cycles += 1  # the entrance: the first node where the ego decides
         knowledge, expected, gave_out = decide(knowledge, edge)
         last_edge = edge
         while True:
@@ -389,6 +392,7 @@ class EgoRun:
             out.path.append(node)
             if out.cycles >= episode.max_cycles:  # a decision is due here, and none is left
                 return self._finish_timeout(elapsed, odo0)
+            out.cycles += 1
             knowledge = knowledge.arrive(
                 node, len(self.free_spots_at(node)), self.counter(), elapsed
             )
@@ -415,7 +419,16 @@ class EgoRun:
 
     # --- SUMO's own search ------------------------------------------------------------
     def run_reroute(self) -> Outcome:
-        """The ego heads for the area nearest the gate; SUMO's rerouter does the rest."""
+        """The ego heads for the area nearest the gate; SUMO's rerouter does the rest.
+
+        Measured as the planners are: a cycle at the entrance and at each node entered, the
+        cycle limit checked on entering a node, and the lap rule. A lap is complete when the
+        ego reaches a connector having driven every aisle since the lap began; with frozen
+        traffic that ends the search (``no_spot``, the patience added, as for the planners),
+        otherwise the ego drives on and gives up ``patience_s`` after the first complete lap.
+        An ego that SUMO sends out through the gate (or off the net) gives up there, with the
+        patience added.
+        """
         out = self.out
         episode = self.scenario.episode
         if not self.wait_at_gate():
@@ -435,30 +448,68 @@ class EgoRun:
         self.target_area = area
         start_time = sim.getTime()
         odo0 = self._gate_odometer()
+        odometer = veh.getDistance(EGO)
         gate: list[float | None] = [odo0]
-        out.free_at_entry = self.counter()
+        counter = self.counter()
+        out.free_at_entry = counter
         out.free_nodes_at_entry = self.free_nodes()
+        knowledge = Knowledge.at_entrance(counter)
+        out.cycles += 1  # the entrance
+        if self.on_decision is not None:
+            self.on_decision(self, knowledge)
+        lap_done_at: float | None = None
         last_edge = "entrance"
         reroutes = 0
+
+        def give_up(elapsed: float, waited: float) -> Outcome:
+            out.outcome, out.replans = "no_spot", reroutes
+            out.search_time_s = elapsed + waited
+            out.drive_m = odometer - odo0
+            return out
+
         while True:
             now = self.step()
+            elapsed = now - start_time
+            if EGO not in self.api.vehicle.getIDList():  # SUMO took it off the net
+                return give_up(elapsed, episode.patience_s)
+            odometer = veh.getDistance(EGO)
             if self._through_gate(gate):  # the search starts
                 start_time, odo0, gate[0] = now, gate[0], None
+                elapsed = 0.0
             if veh.isStoppedParking(EGO):
                 out.replans = reroutes
                 self._finish_parked(start_time, odo0)
                 return out
             reroutes = max(reroutes, int(veh.getParameter(EGO, "parking.rerouteCount") or 0))
-            if now - start_time > min(SEARCH_LIMIT_S, episode.patience_s * 30):
-                out.outcome, out.replans = "timeout", reroutes
-                out.search_time_s = now - start_time
-                out.drive_m = veh.getDistance(EGO) - odo0
-                return out
+            if elapsed > SEARCH_LIMIT_S:
+                out.replans = reroutes
+                return self._finish_timeout(elapsed, odo0)
+            if lap_done_at is not None and now - lap_done_at > episode.patience_s:
+                return give_up(elapsed, 0.0)
             edge = veh.getRoadID(EGO)
             if edge == last_edge or edge.startswith(":"):
                 continue
             last_edge = edge
+            if edge in ("exit", "leave"):  # sent out through the gate
+                return give_up(elapsed, episode.patience_s)
             node = self.netmap.node_of_edge(edge)
-            if node is not None:
-                out.path.append(node)
-                out.cycles += 1
+            if node is None:
+                continue
+            out.path.append(node)
+            if out.cycles >= episode.max_cycles:
+                out.replans = reroutes
+                return self._finish_timeout(elapsed, odo0)
+            out.cycles += 1
+            knowledge = knowledge.arrive(
+                node, len(self.free_spots_at(node)), self.counter(), elapsed
+            )
+            if self.on_decision is not None:
+                self.on_decision(self, knowledge)
+            if self.lot.aisle_of(node) is None and not knowledge.unvisited_aisles(self.lot):
+                # every aisle driven in this lap without parking
+                if self.traffic.frozen:
+                    return give_up(elapsed, episode.patience_s)
+                if lap_done_at is None:
+                    lap_done_at = now
+                out.laps += 1
+                knowledge = knowledge.new_lap()

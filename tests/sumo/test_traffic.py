@@ -51,7 +51,8 @@ def test_counter_is_sumo_occupancy_at_every_decision(strategy, seed, scenario):
 
     record = run_sumo_episode(sc, strategy, seed, solver="exact", on_decision=check)
     assert record.error == "" and record.outcome == "parked"
-    assert len(seen) == record.cycles > 1
+    # a decision at every cycle, plus one per replan and per new lap (at the same node)
+    assert len(seen) == record.cycles + record.replans + record.laps - 1 and record.cycles > 1
     assert all(counter == truth for counter, truth in seen)
     assert all(spots_ok)
     assert len({c for c, _ in seen}) > 1, "the traffic should move the counter during the search"
@@ -176,3 +177,68 @@ def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
     assert record.laps == len(set(laps)) and record.row()["laps"] == record.laps
     assert record.search_time_s > 30.0
     assert record.row()["outcome"] == "no_spot"
+
+
+PATIENCE_S = 30.0
+
+
+def one_spot_lot(inline, arrivals_per_hour: float):
+    """The small lot with one free spot (r1c3u), which a car takes as the ego enters; no stay
+    ends during the episode (arrivals, if any, are turned away)."""
+    return inline(
+        {"rows": 2, "columns": 5, "row_gap": 19.0, "col_gap": 2.7},
+        {"mode": "fixed", "free": ["r1c3u"]},
+        episode={"patience_s": PATIENCE_S},
+        traffic={
+            "arrivals_per_hour": arrivals_per_hour,
+            "warmup_s": 0.0,
+            "stay_distribution": "fixed",
+            "stay_mean_s": 1e6,
+        },
+    )
+
+
+def take_the_spot_at_entry(log: list):
+    """on_decision hook: logs each knowledge; at the first (the entrance) a car takes r1c3u."""
+
+    def hook(run, knowledge):
+        log.append(knowledge)
+        if len(log) == 1:
+            api = run.api
+            api.route.add("thief_route", list(api.simulation.findRoute("r1c3.e", "leave").edges))
+            api.vehicle.add("thief", "thief_route", departPos="stop")
+            api.vehicle.setParkingAreaStop("thief", "r1c3u.e", duration=1e5)
+
+    return hook
+
+
+def first_lap_end_s(log: list) -> float:
+    """Search time (from the gate) when the first lap was complete: the last node it sensed."""
+    last = [k for k in log if k.lap_start == 0][-1]
+    return last.seen_at[last.here]
+
+
+@pytest.mark.parametrize("arrivals_per_hour", [0.0, 0.001])
+def test_sumo_reroute_in_a_lot_full_under_it_gives_up_a_patience_after_its_lap(
+    arrivals_per_hour, inline
+):
+    """The lot fills as the sumo-reroute ego enters: SUMO's rerouter sends it round the lot
+    (every area looks free until reached). It is measured as a planner is: frozen, the search
+    ends at the end of the first lap with the patience added; with moving traffic the ego
+    drives on and gives up a patience after that lap. Either way: no_spot, the record written."""
+    sc = one_spot_lot(inline, arrivals_per_hour)
+    log: list = []
+    record = run_sumo_episode(sc, "sumo-reroute", 0, on_decision=take_the_spot_at_entry(log))
+    assert record.error == "" and record.outcome == "no_spot"
+    assert record.free_at_entry == 1 and math.isnan(record.cost)
+    lap_end = first_lap_end_s(log)
+    assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in record.path}
+    assert lap_end > 15.0, "a lap of the small lot takes more than 15 s at 4 m/s"
+    if arrivals_per_hour == 0:
+        assert record.search_time_s == pytest.approx(lap_end + PATIENCE_S)
+        assert record.laps == 1
+    else:
+        assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + 1.0
+        assert record.laps >= 2
+    assert record.cycles == len(record.path) == len(log)  # one per node it entered
+    assert record.row()["outcome"] == "no_spot" and record.row()["laps"] == record.laps
