@@ -8,8 +8,9 @@ import math
 import pytest
 
 from parksim.episode import run_episode
-from parksim.sumo.controller import SumoUnavailable
+from parksim.sumo.controller import SumoUnavailable, step_length
 from parksim.sumo.episode import run_sumo_episode
+from parksim.sumo.netgen import NetMap
 
 pytestmark = pytest.mark.sumo
 
@@ -152,33 +153,6 @@ def test_traci_gives_the_libsumo_record(scenario):
     assert a == b and a["outcome"] == "parked"
 
 
-def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
-    """The only free spot is taken as the ego enters: it drives a lap, a second, then no_spot."""
-    sc = inline(
-        {"rows": 2, "columns": 5, "row_gap": 19.0, "col_gap": 2.7},
-        {"mode": "fixed", "free": ["r1c3u"]},
-        episode={"patience_s": 30.0},
-        traffic={"arrivals_per_hour": 0.001, "warmup_s": 0.0},
-    )
-    laps: list[int] = []
-
-    def take_at_entry(run, knowledge):
-        laps.append(knowledge.lap_start)
-        if len(laps) == 1:
-            api = run.api
-            api.route.add("thief_route", list(api.simulation.findRoute("r1c3.e", "leave").edges))
-            api.vehicle.add("thief", "thief_route", departPos="stop")
-            api.vehicle.setParkingAreaStop("thief", "r1c3u.e", duration=1e5)
-
-    record = run_sumo_episode(sc, "meek", 0, on_decision=take_at_entry)
-    assert record.error == "" and record.outcome == "no_spot"
-    assert record.free_at_entry == 1
-    assert len(set(laps)) >= 2, "a new lap should have started"
-    assert record.laps == len(set(laps)) and record.row()["laps"] == record.laps
-    assert record.search_time_s > 30.0
-    assert record.row()["outcome"] == "no_spot"
-
-
 PATIENCE_S = 30.0
 
 
@@ -212,6 +186,10 @@ def take_the_spot_at_entry(log: list):
     return hook
 
 
+def sumo_step(sc) -> float:
+    return step_length(sc, NetMap(sc.lot()))
+
+
 def first_lap_end_s(log: list) -> float:
     """Search time (from the gate) when the first lap was complete: the last node it sensed."""
     last = [k for k in log if k.lap_start == 0][-1]
@@ -233,12 +211,33 @@ def test_sumo_reroute_in_a_lot_full_under_it_gives_up_a_patience_after_its_lap(
     assert record.free_at_entry == 1 and math.isnan(record.cost)
     lap_end = first_lap_end_s(log)
     assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in record.path}
-    assert lap_end > 15.0, "a lap of the small lot takes more than 15 s at 4 m/s"
+    assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
     if arrivals_per_hour == 0:
         assert record.search_time_s == pytest.approx(lap_end + PATIENCE_S)
         assert record.laps == 1
+        assert record.drive_m / sc.episode.speed_mps <= lap_end  # the lap, driven, then no more
     else:
-        assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + 1.0
+        dt = sumo_step(sc)
+        assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
         assert record.laps >= 2
     assert record.cycles == len(record.path) == len(log)  # one per node it entered
     assert record.row()["outcome"] == "no_spot" and record.row()["laps"] == record.laps
+
+
+def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
+    """The only free spot is taken as the ego enters: it drives a lap, begins a second, and gives
+    up a patience after the first lap ended (not before, and within one step of it)."""
+    sc = one_spot_lot(inline, arrivals_per_hour=0.001)
+    log: list = []
+    record = run_sumo_episode(sc, "meek", 0, on_decision=take_the_spot_at_entry(log))
+    assert record.error == "" and record.outcome == "no_spot"
+    assert record.free_at_entry == 1
+    assert len({k.lap_start for k in log}) >= 2, "a new lap should have started"
+    assert record.laps == len({k.lap_start for k in log}) and record.row()["laps"] == record.laps
+    lap_end = first_lap_end_s(log)
+    first_lap = [k for k in log if k.lap_start == 0][-1].path
+    assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in first_lap}
+    assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
+    dt = sumo_step(sc)
+    assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
+    assert record.row()["outcome"] == "no_spot"
