@@ -21,6 +21,7 @@ from parksim.experiments.plan import EpisodeTask, key_solver
 from parksim.occupancy import free_spot_count
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario, parse_scenario
+from parksim.sumo import sumo_version
 
 EpisodeFn = Callable[..., EpisodeResult]
 
@@ -55,27 +56,6 @@ def one_line(text: str) -> str:
     """A message fit for one CSV line: no line breaks, bounded length."""
     flat = " | ".join(part.strip() for part in str(text).splitlines() if part.strip())
     return flat if len(flat) <= MAX_ERROR_CHARS else flat[: MAX_ERROR_CHARS - 3] + "..."
-
-
-_SUMO_VERSION: str | None = None
-
-
-def sumo_version() -> str:
-    """The running SUMO library's version (libsumo.getVersion() -> (api, 'SUMO 1.28.0'))."""
-    global _SUMO_VERSION
-    if _SUMO_VERSION is None:
-        try:
-            import libsumo
-
-            _SUMO_VERSION = libsumo.getVersion()[1].removeprefix("SUMO ").strip()
-        except Exception:  # no libsumo here: fall back to the wheel's metadata
-            try:
-                import sumolib.version
-
-                _SUMO_VERSION = sumolib.version.fromVersionHeader().removeprefix("v")
-            except Exception:
-                _SUMO_VERSION = ""
-    return _SUMO_VERSION
 
 
 def error_result(

@@ -5,3 +5,27 @@
 ``episode`` turns one run into the same :class:`~parksim.record.EpisodeResult` as the graph
 backend. Planners never import this package.
 """
+
+from __future__ import annotations
+
+import functools
+
+
+@functools.cache
+def sumo_version() -> str:
+    """The SUMO that runs the episodes, e.g. ``"1.28.0"``: libsumo's own answer
+    (``getVersion()`` -> ``(api, "SUMO 1.28.0")`` needs no running simulation), else the
+    installed wheels' version; ``""`` if neither is there. The one source for every record."""
+    try:
+        import libsumo
+
+        return str(libsumo.getVersion()[1]).removeprefix("SUMO ").strip()
+    except Exception:  # noqa: BLE001 - no usable libsumo: fall back to the wheels' metadata
+        from importlib.metadata import PackageNotFoundError, version
+
+        for name in ("eclipse-sumo", "libsumo", "traci"):
+            try:
+                return version(name)
+            except PackageNotFoundError:
+                continue
+    return ""

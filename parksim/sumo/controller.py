@@ -55,17 +55,6 @@ def step_length(scenario: Scenario, netmap: NetMap) -> float:
     return dt
 
 
-def sumo_version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    for name in ("libsumo", "eclipse-sumo", "traci"):
-        try:
-            return version(name)
-        except PackageNotFoundError:
-            continue
-    return ""
-
-
 @contextmanager
 def open_sumo(
     files: NetFiles,

@@ -18,13 +18,8 @@ from parksim.occupancy import PLANNER_STREAM, draw_free_spots, stream
 from parksim.planners import make_planner
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario
-from parksim.sumo.controller import (
-    EgoRun,
-    Outcome,
-    open_sumo,
-    step_length,
-    sumo_version,
-)
+from parksim.sumo import sumo_version
+from parksim.sumo.controller import EgoRun, Outcome, open_sumo, step_length
 from parksim.sumo.netgen import NetMap, net_for
 from parksim.sumo.traffic import Traffic
 

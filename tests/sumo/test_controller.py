@@ -123,3 +123,24 @@ def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
     assert ("a999", "ego") in log["starts"], "the race did not happen: retune the release time"
     assert record.error == "" and record.outcome == "parked" and record.parked_node == "r1c2"
     assert log["bad"] == []
+
+
+def test_one_sumo_version_for_every_record_and_it_starts_no_sumo(scenario):
+    """The SUMO episode's record and the sweep worker's error row name the same SUMO, libsumo's
+    own version, read without starting a simulation."""
+    from importlib.metadata import version
+
+    import libsumo
+
+    from parksim import sumo
+    from parksim.experiments import worker
+    from parksim.experiments.plan import EpisodeTask
+
+    sumo.sumo_version.cache_clear()
+    found = sumo.sumo_version()
+    assert not libsumo.isLoaded()
+    assert found == libsumo.getVersion()[1].removeprefix("SUMO ") == version("libsumo")
+    sc = scenario("paper_iva")
+    record = run_sumo_episode(sc, "meek", 0, traffic=False)
+    row = worker.error_result(sc, "sumo", "exact", EpisodeTask("meek", 0.5, 0), "killed")
+    assert record.sumo_version == row.sumo_version == found
