@@ -8,9 +8,13 @@ cars, so no two of them head for one spot; when a spot is taken under a car's no
 there first) the car re-claims another one, or leaves when none is left, instead of waiting in
 the aisle. ``arrivals_per_hour = 0`` freezes the lot: the pre-filled cars never leave.
 
-Every random draw comes from ``stream(seed, TRAFFIC_STREAM)``: arrival times and parking times
-from one child generator, spot choices from another, so the arrival schedule is the same for
-every strategy run with the same seed.
+Every random draw comes from the episode's seed, in three independent streams
+``default_rng([seed, TRAFFIC_STREAM, k])``: the arrival clock (``k = ARRIVALS``), the parking
+times (``STAYS``: one per pre-filled car, then one per arrival, drawn as it arrives, turned away
+or not, and kept by the car if it has to re-claim) and the spot choices (``SPOTS``). Nothing the
+ego does (the spot it takes, a car re-claiming) draws from the first two, so the arrival
+schedule and each arrival's parking time are the same for every strategy run with the same
+seed; only the spot choices follow the lot as it is.
 """
 
 from __future__ import annotations
@@ -21,13 +25,19 @@ from typing import Any
 
 import numpy as np
 
-from parksim.occupancy import TRAFFIC_STREAM, stream
+from parksim.occupancy import TRAFFIC_STREAM
 from parksim.scenario import TrafficSettings
 from parksim.sumo.netgen import NetMap
 
 FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
 BG_TYPE = "bg"
 SHADOW_TYPE = "shadow"
+ARRIVALS, STAYS, SPOTS = 0, 1, 2  # the traffic's random streams
+
+
+def traffic_stream(seed: int, which: int) -> np.random.Generator:
+    """One of the traffic's independent generators (``which``: ARRIVALS, STAYS or SPOTS)."""
+    return np.random.default_rng([int(seed), TRAFFIC_STREAM, which])
 
 
 def sumo_errors(api) -> tuple[type[BaseException], ...]:
@@ -59,11 +69,15 @@ class Traffic:
     arrivals: int = 0
     turned_away: int = 0
     reclaims: int = 0
+    schedule: list[tuple[float, float]] = field(
+        default_factory=list
+    )  # (due time, stay) per arrival
 
     def __post_init__(self) -> None:
-        root = stream(self.seed, TRAFFIC_STREAM)
-        self._clock = np.random.default_rng(root.integers(2**63))
-        self._choice = np.random.default_rng(root.integers(2**63))
+        self._clock = traffic_stream(self.seed, ARRIVALS)
+        self._stays = traffic_stream(self.seed, STAYS)
+        self._choice = traffic_stream(self.seed, SPOTS)
+        self._stay_of: dict[str, float] = {}  # background car -> its parking time
         self._errors = sumo_errors(self.api)
         self._routes: dict[tuple[str, str], tuple[str, ...]] = {}
         self._route_ids: dict[tuple[str, ...], str] = {}
@@ -103,8 +117,8 @@ class Traffic:
             return s.stay_mean_s
         if s.stay_distribution == "lognormal":
             mu = math.log(max(s.stay_mean_s, 1e-9)) - s.stay_sigma**2 / 2
-            return float(self._clock.lognormal(mu, s.stay_sigma))
-        return float(self._clock.exponential(s.stay_mean_s))
+            return float(self._stays.lognormal(mu, s.stay_sigma))
+        return float(self._stays.exponential(s.stay_mean_s))
 
     def prefill(self, taken_spots: list[str]) -> None:
         """Park a car in each taken spot (inserted directly in its stall)."""
@@ -112,13 +126,14 @@ class Traffic:
             area = self._all_areas[spot][0]
             remaining = self.stay()
             if not self.frozen and self.settings.stay_distribution != "exponential":
-                remaining *= float(self._clock.uniform())  # part of a stay is already over
+                remaining *= float(self._stays.uniform())  # part of a stay is already over
             vid = self._new_id("p")
             edge = self._edge_of(area)
             self.api.vehicle.add(
                 vid, self._route_id(self._path(edge, "leave")), typeID=BG_TYPE, departPos="stop"
             )
             self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
+            self._stay_of[vid] = max(remaining, 1.0)
             self.claims[spot] = vid
             self.holding[vid] = spot
             self.unsettled.add(vid)
@@ -128,7 +143,7 @@ class Traffic:
     def before_step(self, now: float, ego_target: str | None) -> None:
         """Insert the arrivals due by the end of the coming step."""
         while self._next_arrival <= now:
-            self._arrive(ego_target)
+            self._arrive(self._next_arrival, ego_target)
             self._schedule_next(self._next_arrival)
 
     def after_step(self, ego: str) -> None:
@@ -230,8 +245,10 @@ class Traffic:
                 best = (area, path)
         return best  # type: ignore[return-value]
 
-    def _arrive(self, ego_target: str | None) -> None:
+    def _arrive(self, due: float, ego_target: str | None) -> None:
         self.arrivals += 1
+        stay = self.stay()  # drawn for every arrival, so the k-th arrival's stay is fixed
+        self.schedule.append((due, stay))
         spot = self._pick(ego_target)
         if spot is None:
             self.turned_away += 1
@@ -240,7 +257,8 @@ class Traffic:
         route = path + self._path(path[-1], "leave")[1:]
         vid = self._new_id("a")
         self.api.vehicle.add(vid, self._route_id(route), typeID=BG_TYPE)
-        self.api.vehicle.setParkingAreaStop(vid, area, duration=self.stay())
+        self.api.vehicle.setParkingAreaStop(vid, area, duration=stay)
+        self._stay_of[vid] = stay
         self.claims[spot] = vid
         self.holding[vid] = spot
 
@@ -263,7 +281,7 @@ class Traffic:
                 area, path = self._nearest_area("entrance", spot)
                 route = path + self._path(path[-1], "leave")[1:]
                 veh.add(vid, self._route_id(route), typeID=BG_TYPE)
-                veh.setParkingAreaStop(vid, area, duration=self.stay())
+                veh.setParkingAreaStop(vid, area, duration=self._stay_of.get(vid, 1.0))
                 self.claims[spot] = vid
                 self.holding[vid] = spot
             return

@@ -241,3 +241,53 @@ def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
     dt = sumo_step(sc)
     assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
     assert record.row()["outcome"] == "no_spot"
+
+
+def fill_the_lot(state: dict, fill: bool = True):
+    """on_decision hook: at the first decision (the entrance) cars park in every free spot; in
+    a spot a background car is driving to they take the other area, so that car has to re-claim
+    when it gets there. Logs the traffic and, at each decision, (time, re-claims so far)."""
+
+    def hook(run, knowledge):
+        api, traffic = run.api, run.traffic
+        state["traffic"] = traffic
+        state.setdefault("log", []).append((api.simulation.getTime(), traffic.reclaims))
+        if not fill or "filled" in state:
+            return
+        state["filled"] = True
+        for i, spot in enumerate(s.id for s in run.lot.spots if not traffic.spot_taken(s.id)):
+            areas = run.netmap.areas_of_spot(spot)
+            area = areas[0]
+            holder = traffic.claims.get(spot)
+            if holder is not None and api.vehicle.getRouteIndex(holder) >= 0:
+                stops = api.vehicle.getStops(holder, 1)
+                if stops:
+                    area = next(a for a in areas if a != stops[0].stoppingPlaceID)
+            edge = run.netmap.lane_of_area(area).rsplit("_", 1)[0]
+            api.route.add(f"filler_route{i}", list(api.simulation.findRoute(edge, "leave").edges))
+            api.vehicle.add(f"filler{i}", f"filler_route{i}", departPos="stop")
+            api.vehicle.setParkingAreaStop(f"filler{i}", area, duration=1e5)
+
+    return hook
+
+
+def test_reclaims_and_a_full_lot_do_not_move_the_arrival_schedule(scenario):
+    """Two strategies, one seed; in one run the lot is filled as the ego enters, so background
+    cars re-claim (their spots were taken) and arrivals are turned away. The arrivals (when each
+    was due, and its parking time) are the same in both runs for as long as both last, well
+    past the first re-claim: neither re-claims nor the lot's state draw from those streams."""
+    sc = scenario("paper_ivc")
+    sc = dataclasses.replace(
+        sc, traffic=dataclasses.replace(sc.traffic, arrivals_per_hour=900.0, stay_mean_s=3600.0)
+    )
+    filled: dict = {}
+    plain: dict = {}
+    a = run_sumo_episode(sc, "guarded", 3, solver="exact", on_decision=fill_the_lot(filled))
+    b = run_sumo_episode(sc, "prudent", 3, on_decision=fill_the_lot(plain, fill=False))
+    assert a.error == b.error == "" and b.outcome == "parked"
+    ta, tb = filled["traffic"], plain["traffic"]
+    assert ta.reclaims >= 1 and ta.turned_away > tb.turned_away
+    reclaimed_by = next(t for t, n in filled["log"] if n >= 1)  # a decision after it
+    n = min(len(ta.schedule), len(tb.schedule))
+    assert ta.schedule[:n] == tb.schedule[:n]
+    assert ta.schedule[n - 1][0] > reclaimed_by + 10.0, "compare arrivals after the re-claim"
