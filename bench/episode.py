@@ -1,8 +1,9 @@
 """Wall time of one SUMO episode on the 180-spot lot (paper IV-C) with background traffic.
 
 For each strategy: the median and the maximum wall time of a whole episode (SUMO start, pre-fill,
-warm-up, the search, close) over the seeds, and the share of it spent in the planner. Writes
-``results/bench/episode.csv`` and prints the table.
+warm-up, the search, close) over the seeds, and the share of it spent in the planner; ``parked``
+and ``errors`` count the episodes by outcome. Writes ``results/bench/episode.csv`` and prints
+the table; exits 1 (after writing it) if any episode ended as ``error``, naming each.
 
     python bench/episode.py [--seeds 20] [--scenario scenarios/paper_ivc.toml]
 """
@@ -45,14 +46,19 @@ def main(argv: list[str] | None = None) -> int:
         raise SystemExit(f"{args.scenario} has no background traffic (traffic.arrivals_per_hour)")
     run_sumo_episode(scenario, "meek", 0)  # warm up: imports, net cache, first SUMO start
     rows = []
+    failures: list[str] = []
     for strategy, solver in CASES:
         walls, planner, outcomes = [], [], []
         for seed in range(args.seeds):
             start = time.perf_counter()
             record = run_sumo_episode(scenario, strategy, seed, solver)
             walls.append(time.perf_counter() - start)
-            planner.append(record.planner_ms_mean * record.cycles / 1000.0)
+            # planner calls: one per cycle, plus one per replan and per new lap (same node)
+            calls = record.cycles + record.replans + record.laps - 1
+            planner.append(record.planner_ms_mean * calls / 1000.0)
             outcomes.append(record.outcome)
+            if record.outcome == "error":
+                failures.append(f"{strategy} {solver or ''} seed {seed}: {record.error}")
         rows.append(
             dict(
                 scenario=scenario.name,
@@ -60,6 +66,7 @@ def main(argv: list[str] | None = None) -> int:
                 solver=solver or "",
                 episodes=args.seeds,
                 parked=sum(o == "parked" for o in outcomes),
+                errors=sum(o == "error" for o in outcomes),
                 wall_median_s=round(statistics.median(walls), 4),
                 wall_max_s=round(max(walls), 4),
                 planner_share=round(sum(planner) / sum(walls), 4),
@@ -77,6 +84,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     print(table.drop(columns=["scenario"]).to_string(index=False))
     print(f"written to {args.out}")
+    if failures:
+        print(f"{len(failures)} episode(s) ended as error:", file=sys.stderr)
+        for line in failures:
+            print(f"  {line}", file=sys.stderr)
+        return 1
     return 0
 
 
