@@ -8,8 +8,9 @@ import math
 import pytest
 
 from parksim.episode import run_episode
-from parksim.sumo.controller import SumoUnavailable
+from parksim.sumo.controller import SumoUnavailable, step_length
 from parksim.sumo.episode import run_sumo_episode
+from parksim.sumo.netgen import NetMap
 
 pytestmark = pytest.mark.sumo
 
@@ -51,7 +52,8 @@ def test_counter_is_sumo_occupancy_at_every_decision(strategy, seed, scenario):
 
     record = run_sumo_episode(sc, strategy, seed, solver="exact", on_decision=check)
     assert record.error == "" and record.outcome == "parked"
-    assert len(seen) == record.cycles > 1
+    # a decision at every cycle, plus one per replan and per new lap (at the same node)
+    assert len(seen) == record.cycles + record.replans + record.laps - 1 and record.cycles > 1
     assert all(counter == truth for counter, truth in seen)
     assert all(spots_ok)
     assert len({c for c, _ in seen}) > 1, "the traffic should move the counter during the search"
@@ -151,27 +153,141 @@ def test_traci_gives_the_libsumo_record(scenario):
     assert a == b and a["outcome"] == "parked"
 
 
-def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
-    """The only free spot is taken as the ego enters: it drives a lap, a second, then no_spot."""
-    sc = inline(
+PATIENCE_S = 30.0
+
+
+def one_spot_lot(inline, arrivals_per_hour: float):
+    """The small lot with one free spot (r1c3u), which a car takes as the ego enters; no stay
+    ends during the episode (arrivals, if any, are turned away)."""
+    return inline(
         {"rows": 2, "columns": 5, "row_gap": 19.0, "col_gap": 2.7},
         {"mode": "fixed", "free": ["r1c3u"]},
-        episode={"patience_s": 30.0},
-        traffic={"arrivals_per_hour": 0.001, "warmup_s": 0.0},
+        episode={"patience_s": PATIENCE_S},
+        traffic={
+            "arrivals_per_hour": arrivals_per_hour,
+            "warmup_s": 0.0,
+            "stay_distribution": "fixed",
+            "stay_mean_s": 1e6,
+        },
     )
-    laps: list[int] = []
 
-    def take_at_entry(run, knowledge):
-        laps.append(knowledge.lap_start)
-        if len(laps) == 1:
+
+def take_the_spot_at_entry(log: list):
+    """on_decision hook: logs each knowledge; at the first (the entrance) a car takes r1c3u."""
+
+    def hook(run, knowledge):
+        log.append(knowledge)
+        if len(log) == 1:
             api = run.api
             api.route.add("thief_route", list(api.simulation.findRoute("r1c3.e", "leave").edges))
             api.vehicle.add("thief", "thief_route", departPos="stop")
             api.vehicle.setParkingAreaStop("thief", "r1c3u.e", duration=1e5)
 
-    record = run_sumo_episode(sc, "meek", 0, on_decision=take_at_entry)
+    return hook
+
+
+def sumo_step(sc) -> float:
+    return step_length(sc, NetMap(sc.lot()))
+
+
+def first_lap_end_s(log: list) -> float:
+    """Search time (from the gate) when the first lap was complete: the last node it sensed."""
+    last = [k for k in log if k.lap_start == 0][-1]
+    return last.seen_at[last.here]
+
+
+@pytest.mark.parametrize("arrivals_per_hour", [0.0, 0.001])
+def test_sumo_reroute_in_a_lot_full_under_it_gives_up_a_patience_after_its_lap(
+    arrivals_per_hour, inline
+):
+    """The lot fills as the sumo-reroute ego enters: SUMO's rerouter sends it round the lot
+    (every area looks free until reached). It is measured as a planner is: frozen, the search
+    ends at the end of the first lap with the patience added; with moving traffic the ego
+    drives on and gives up a patience after that lap. Either way: no_spot, the record written."""
+    sc = one_spot_lot(inline, arrivals_per_hour)
+    log: list = []
+    record = run_sumo_episode(sc, "sumo-reroute", 0, on_decision=take_the_spot_at_entry(log))
+    assert record.error == "" and record.outcome == "no_spot"
+    assert record.free_at_entry == 1 and math.isnan(record.cost)
+    lap_end = first_lap_end_s(log)
+    assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in record.path}
+    assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
+    if arrivals_per_hour == 0:
+        assert record.search_time_s == pytest.approx(lap_end + PATIENCE_S)
+        assert record.laps == 1
+        assert record.drive_m / sc.episode.speed_mps <= lap_end  # the lap, driven, then no more
+    else:
+        dt = sumo_step(sc)
+        assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
+        assert record.laps >= 2
+    assert record.cycles == len(record.path) == len(log)  # one per node it entered
+    assert record.row()["outcome"] == "no_spot" and record.row()["laps"] == record.laps
+
+
+def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
+    """The only free spot is taken as the ego enters: it drives a lap, begins a second, and gives
+    up a patience after the first lap ended (not before, and within one step of it)."""
+    sc = one_spot_lot(inline, arrivals_per_hour=0.001)
+    log: list = []
+    record = run_sumo_episode(sc, "meek", 0, on_decision=take_the_spot_at_entry(log))
     assert record.error == "" and record.outcome == "no_spot"
     assert record.free_at_entry == 1
-    assert len(set(laps)) >= 2, "a new lap should have started"
-    assert record.search_time_s > 30.0
+    assert len({k.lap_start for k in log}) >= 2, "a new lap should have started"
+    assert record.laps == len({k.lap_start for k in log}) and record.row()["laps"] == record.laps
+    lap_end = first_lap_end_s(log)
+    first_lap = [k for k in log if k.lap_start == 0][-1].path
+    assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in first_lap}
+    assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
+    dt = sumo_step(sc)
+    assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
     assert record.row()["outcome"] == "no_spot"
+
+
+def fill_the_lot(state: dict, fill: bool = True):
+    """on_decision hook: at the first decision (the entrance) cars park in every free spot; in
+    a spot a background car is driving to they take the other area, so that car has to re-claim
+    when it gets there. Logs the traffic and, at each decision, (time, re-claims so far)."""
+
+    def hook(run, knowledge):
+        api, traffic = run.api, run.traffic
+        state["traffic"] = traffic
+        state.setdefault("log", []).append((api.simulation.getTime(), traffic.reclaims))
+        if not fill or "filled" in state:
+            return
+        state["filled"] = True
+        for i, spot in enumerate(s.id for s in run.lot.spots if not traffic.spot_taken(s.id)):
+            areas = run.netmap.areas_of_spot(spot)
+            area = areas[0]
+            holder = traffic.claims.get(spot)
+            if holder is not None and api.vehicle.getRouteIndex(holder) >= 0:
+                stops = api.vehicle.getStops(holder, 1)
+                if stops:
+                    area = next(a for a in areas if a != stops[0].stoppingPlaceID)
+            edge = run.netmap.lane_of_area(area).rsplit("_", 1)[0]
+            api.route.add(f"filler_route{i}", list(api.simulation.findRoute(edge, "leave").edges))
+            api.vehicle.add(f"filler{i}", f"filler_route{i}", departPos="stop")
+            api.vehicle.setParkingAreaStop(f"filler{i}", area, duration=1e5)
+
+    return hook
+
+
+def test_reclaims_and_a_full_lot_do_not_move_the_arrival_schedule(scenario):
+    """Two strategies, one seed; in one run the lot is filled as the ego enters, so background
+    cars re-claim (their spots were taken) and arrivals are turned away. The arrivals (when each
+    was due, and its parking time) are the same in both runs for as long as both last, well
+    past the first re-claim: neither re-claims nor the lot's state draw from those streams."""
+    sc = scenario("paper_ivc")
+    sc = dataclasses.replace(
+        sc, traffic=dataclasses.replace(sc.traffic, arrivals_per_hour=900.0, stay_mean_s=3600.0)
+    )
+    filled: dict = {}
+    plain: dict = {}
+    a = run_sumo_episode(sc, "guarded", 3, solver="exact", on_decision=fill_the_lot(filled))
+    b = run_sumo_episode(sc, "prudent", 3, on_decision=fill_the_lot(plain, fill=False))
+    assert a.error == b.error == "" and b.outcome == "parked"
+    ta, tb = filled["traffic"], plain["traffic"]
+    assert ta.reclaims >= 1 and ta.turned_away > tb.turned_away
+    reclaimed_by = next(t for t, n in filled["log"] if n >= 1)  # a decision after it
+    n = min(len(ta.schedule), len(tb.schedule))
+    assert ta.schedule[:n] == tb.schedule[:n]
+    assert ta.schedule[n - 1][0] > reclaimed_by + 10.0, "compare arrivals after the re-claim"
