@@ -99,27 +99,30 @@ class ResultsFile:
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND)
 
     def _load(self) -> None:
+        """Read the existing rows; nothing is written until the file is known to be ours.
+
+        Only a file whose first line is the sweep header may lose a trailing partial line, and
+        a file without one whole line is taken as ours only if it is a prefix of the header
+        (a sweep killed while writing it): anything else is refused, byte for byte unchanged.
+        """
         data = self.path.read_bytes()
-        if not data.endswith(b"\n"):
-            keep = data.rfind(b"\n") + 1
-            self.dropped_partial = len(data) - keep
-            with open(self.path, "r+b") as f:
-                f.truncate(keep)
-                f.flush()
-                os.fsync(f.fileno())
-            data = data[:keep]
-        text = data.decode("utf-8")
-        if not text:
-            with open(self.path, "w", encoding="utf-8", newline="") as f:
-                f.write(HEADER)
+        header = HEADER.encode("utf-8")
+        first_end = data.find(b"\n")
+        if first_end < 0:
+            if not header.startswith(data):
+                raise ResultsError(
+                    f"{self.path}:1: not a parksim sweep CSV (no header line); write to a new --out"
+                )
+            self._rewrite(header)
             return
-        rows = _parse_lines(text)
-        if tuple(rows[0]) != COLUMNS:
+        if data[: first_end + 1] != header:
             raise ResultsError(
-                f"{self.path}: not a parksim sweep CSV of this version (its header differs from"
-                " the episode record's columns); write to a new --out"
+                f"{self.path}:1: not a parksim sweep CSV of this version (its header differs"
+                " from the episode record's columns); write to a new --out"
             )
-        hashes = {r[_I["scenario_hash"]] for r in rows[1:]}
+        keep = data.rfind(b"\n") + 1
+        rows = self._check(data[:keep])
+        hashes = {r[_I["scenario_hash"]] for r in rows}
         other = hashes - {self.scenario_hash}
         if other:
             raise ResultsError(
@@ -127,12 +130,35 @@ class ResultsFile:
                 f" the scenario now hashes to {self.scenario_hash}: the scenario changed since;"
                 " refusing to mix the two (write to a new --out)"
             )
-        for fields in rows[1:]:
+        if keep < len(data):
+            self.dropped_partial = len(data) - keep
+            with open(self.path, "r+b") as f:
+                f.truncate(keep)
+                f.flush()
+                os.fsync(f.fileno())
+        for fields in rows:
+            self.keys.add(line_key(fields))
+
+    def _check(self, data: bytes) -> list[list[str]]:
+        """The rows (without the header) of whole lines that start with the sweep header."""
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as err:
+            line = data[: err.start].count(b"\n") + 1
+            raise ResultsError(f"{self.path}:{line}: not UTF-8 text ({err.reason})") from None
+        rows = _parse_lines(text)[1:]
+        for number, fields in enumerate(rows, start=2):
             if len(fields) != len(COLUMNS):
                 raise ResultsError(
-                    f"{self.path}: a row has {len(fields)} fields, expected {len(COLUMNS)}"
+                    f"{self.path}:{number}: a row has {len(fields)} fields, expected {len(COLUMNS)}"
                 )
-            self.keys.add(line_key(fields))
+        return rows
+
+    def _rewrite(self, data: bytes) -> None:
+        with open(self.path, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
 
     def append(self, rows: Iterable[dict]) -> int:
         """Write whole lines in one call, then flush to disk. Returns the rows written."""

@@ -93,3 +93,38 @@ def test_missing_files_exit_2(tmp_path, capsys):
     assert main(["sweep", str(tmp_path / "none.toml"), "--out", str(tmp_path / "x.csv")]) == 2
     assert main(["plot", str(tmp_path / "none.csv")]) == 2
     assert "no such" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "content",
+    [b"name,score\nalice,1\nbob,2", b"hello world", b"name,score\n", b"\xff\xfe,\n1,2"],
+)
+def test_resume_leaves_a_foreign_file_byte_for_byte(small_scenario, tmp_path, capsys, content):
+    out = tmp_path / "p.csv"
+    out.write_bytes(content)
+    code = main(
+        [
+            "sweep",
+            str(small_scenario),
+            "--strategies",
+            "prudent",
+            "--seeds",
+            "1",
+            "--no-plot",
+            "--resume",
+            "--out",
+            str(out),
+        ]
+    )
+    assert code == 2 and "not a parksim sweep CSV" in capsys.readouterr().err
+    assert out.read_bytes() == content
+
+
+def test_resume_completes_a_file_cut_inside_its_header(small_scenario, tmp_path):
+    from parksim.experiments.store import HEADER
+
+    out = tmp_path / "cut.csv"
+    out.write_text(HEADER[:20])
+    plan = plan_sweep(small_scenario, strategies="prudent", seeds="2", occupancies=[0.8])
+    report = run_sweep(plan, out, resume=True)
+    assert report.ran == 2 and lines_of(out)[0] == HEADER.strip()
