@@ -31,18 +31,32 @@ def _plan(args: argparse.Namespace):
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from parksim.cli import BadInput
+    from parksim.experiments.execute import SweepAborted
     from parksim.experiments.store import ResultsError
     from parksim.experiments.summary import format_table, write_summary
     from parksim.experiments.sweep import run_sweep
 
     if args.resume and args.overwrite:
         raise BadInput("--resume and --overwrite: choose one")
+    if args.retry_errors and not args.resume:
+        raise BadInput("--retry-errors: only with --resume")
     plan = _plan(args)
     print(plan.describe(), file=sys.stderr)
     try:
-        report = run_sweep(plan, args.out, resume=args.resume, overwrite=args.overwrite)
+        report = run_sweep(
+            plan,
+            args.out,
+            resume=args.resume,
+            overwrite=args.overwrite,
+            retry_errors=args.retry_errors,
+        )
     except ResultsError as err:
         raise BadInput(str(err)) from None
+    except SweepAborted as err:
+        raise BadInput(
+            f"sweep stopped: {err}; every finished episode is in {args.out}: add --resume to"
+            " complete it"
+        ) from None
     except KeyboardInterrupt:
         print(
             f"parksim: interrupted; every finished episode is in {args.out}: add --resume to"
@@ -50,6 +64,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 130
+    if report.dropped_errors:
+        print(
+            f"dropped {report.dropped_errors} error rows from {args.out} to run them again",
+            file=sys.stderr,
+        )
     if report.dropped_partial:
         print(
             f"dropped a partial last line ({report.dropped_partial} bytes) from {args.out}",
@@ -116,6 +135,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--resume",
         action="store_true",
         help="keep the CSV's rows and run only the episodes it lacks",
+    )
+    sweep.add_argument(
+        "--retry-errors",
+        action="store_true",
+        help="with --resume: drop the CSV's error rows and run those episodes again",
     )
     sweep.add_argument("--overwrite", action="store_true", help="start the CSV again")
     sweep.add_argument("--no-plot", action="store_true", help="skip the pictures")

@@ -12,10 +12,15 @@ as an ``error`` row (never retried again). The other episodes go on in the main 
 On Dask, the scheduler reschedules a dead worker's tasks itself and gives up with
 ``KilledWorker`` after a few deaths (``distributed.scheduler.allowed-failures``); the episodes of
 such a batch become suspects the same way and run alone on the cluster (:func:`run_dask`).
+
+Nothing else becomes a row: a failure of the machinery (a future cancelled by nobody here, the
+scheduler connection lost, a job or result that cannot be pickled) says nothing about the
+episode, so the sweep stops with :class:`SweepAborted`, keeping every row written so far.
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import sys
@@ -33,6 +38,15 @@ WORKER_DIED = "worker process died while running this episode"
 # A future of a broken pool that has not failed this long after the break never will: Python
 # 3.11's pool can lose a task submitted while it breaks (the broken flag is set unlocked).
 BROKEN_GRACE_S = 3.0
+
+
+class SweepAborted(RuntimeError):
+    """The executor failed (not an episode): the sweep stops; the rows written so far stay."""
+
+
+def _reason(err: BaseException) -> str:
+    text = " ".join(str(err).split())
+    return f"{type(err).__name__}: {text}" if text else type(err).__name__
 
 
 def batch_size_for(plan: SweepPlan, n_episodes: int) -> int:
@@ -101,25 +115,17 @@ class LocalPool:
             max_workers=workers, mp_context=self.ctx, initializer=init_worker, initargs=initargs
         )
 
-    def submit_main(self, job: BatchJob) -> tuple[Future, int]:
+    def submit(self, which: str, job: BatchJob) -> tuple[Future, int]:
+        """Submit to the main or the quarantine pool (started on first use)."""
         for _ in range(2):  # the pool may have broken since we last looked: once more on a new one
-            if self.main is None:
-                self.main = self._new(self.plan.workers)
+            if getattr(self, which) is None:
+                setattr(self, which, self._new(self.plan.workers if which == "main" else 1))
+            generation = getattr(self, f"{which}_generation")
             try:
-                return self.main.submit(run_batch, job), self.main_generation
+                return getattr(self, which).submit(run_batch, job), generation
             except BrokenProcessPool:
-                self.broke("main", self.main_generation)
-        raise BrokenProcessPool("could not start a process pool")
-
-    def submit_quarantine(self, job: BatchJob) -> tuple[Future, int]:
-        for _ in range(2):
-            if self.quarantine is None:
-                self.quarantine = self._new(1)
-            try:
-                return self.quarantine.submit(run_batch, job), self.quarantine_generation
-            except BrokenProcessPool:
-                self.broke("quarantine", self.quarantine_generation)
-        raise BrokenProcessPool("could not start a process pool")
+                self.broke(which, generation)
+        raise SweepAborted("could not start a process pool")
 
     def broke(self, which: str, generation: int) -> None:
         """Drop a broken pool (once per break: later failures of the same pool see a newer one)."""
@@ -153,12 +159,12 @@ def run_local(
             main_busy = sum(1 for kind, _, _ in in_flight.values() if kind == "main")
             while pending and main_busy < 2 * plan.workers:  # two per worker: no idle gaps
                 batch = pending.popleft()
-                future, generation = pools.submit_main(make_job(plan, batch, episode_fn))
+                future, generation = pools.submit("main", make_job(plan, batch, episode_fn))
                 in_flight[future] = ("main", batch, generation)
                 main_busy += 1
             if suspects and not any(kind == "quarantine" for kind, _, _ in in_flight.values()):
                 suspect = (suspects.popleft(),)
-                future, generation = pools.submit_quarantine(make_job(plan, suspect, episode_fn))
+                future, generation = pools.submit("quarantine", make_job(plan, suspect, episode_fn))
                 in_flight[future] = ("quarantine", suspect, generation)
             done, _ = wait(in_flight, timeout=1.0, return_when=FIRST_COMPLETED)
             now = time.monotonic()
@@ -175,14 +181,19 @@ def run_local(
                         future.cancel()
                         raise BrokenProcessPool("lost by a broken pool")
                     rows = future.result()
-                except (BrokenProcessPool, CancelledError):
+                except (BrokenProcessPool, CancelledError) as err:
+                    if (
+                        isinstance(err, CancelledError)
+                        and (kind, generation) not in pools.broken_at
+                    ):
+                        raise SweepAborted(f"a task was cancelled ({_reason(err)})") from err
                     pools.broke(kind, generation)
                     if kind == "main":
                         suspects.extend(batch)
                         continue
                     rows = error_rows(plan, batch, WORKER_DIED)
                 except Exception as err:  # e.g. the job could not be sent: not the episodes'
-                    rows = error_rows(plan, batch, f"{type(err).__name__}: {err}")
+                    raise SweepAborted(f"the process pool failed: {_reason(err)}") from err
                 yield rows
         finished = True
     finally:
@@ -214,7 +225,10 @@ def run_dask(
         queue = as_completed(loop=client.loop)
 
         def submit(batch: tuple[EpisodeTask, ...]):
-            future = client.submit(run_batch, make_job(plan, batch, episode_fn), pure=False)
+            try:
+                future = client.submit(run_batch, make_job(plan, batch, episode_fn), pure=False)
+            except Exception as err:  # e.g. the job cannot be pickled
+                raise SweepAborted(f"could not submit to the Dask cluster: {_reason(err)}") from err
             in_flight[future] = batch
             queue.add(future)
             return future
@@ -239,15 +253,18 @@ def run_dask(
                     schedule()
                     continue
                 rows = error_rows(plan, batch, WORKER_DIED + " (Dask: KilledWorker)")
-            except Exception as err:
-                rows = error_rows(plan, batch, f"{type(err).__name__}: {err}")
+            except Exception as err:  # cancelled, connection lost, (un)pickling: not an episode's
+                raise SweepAborted(f"the Dask cluster failed: {_reason(err)}") from err
             alone.discard(future)
             schedule()
             yield rows
     finally:
-        if in_flight:
-            client.cancel(list(in_flight))
-        client.close()
+        # never let the clean-up hide why we stopped (the connection may be what failed)
+        with contextlib.suppress(Exception):
+            if in_flight:
+                client.cancel(list(in_flight))
+        with contextlib.suppress(Exception):
+            client.close()
 
 
 def execute(

@@ -77,11 +77,20 @@ def _parse_lines(text: str) -> list[list[str]]:
 class ResultsFile:
     """An open sweep CSV: its existing rows' keys, and an append handle."""
 
-    def __init__(self, path: str | Path, scenario_hash: str, resume: bool, overwrite: bool = False):
+    def __init__(
+        self,
+        path: str | Path,
+        scenario_hash: str,
+        resume: bool,
+        overwrite: bool = False,
+        retry_errors: bool = False,
+    ):
         self.path = Path(path)
         self.scenario_hash = scenario_hash
+        self.retry_errors = retry_errors  # on resume: drop the error rows, to run them again
         self.keys: set[EpisodeKey] = set()
         self.dropped_partial = 0  # bytes of a trailing partial line dropped on resume
+        self.dropped_errors = 0  # error rows dropped on resume (retry_errors)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         exists = self.path.exists() and self.path.stat().st_size > 0
         if exists and not resume and not overwrite:
@@ -130,7 +139,16 @@ class ResultsFile:
                 f" the scenario now hashes to {self.scenario_hash}: the scenario changed since;"
                 " refusing to mix the two (write to a new --out)"
             )
-        if keep < len(data):
+        if self.retry_errors and any(r[_I["outcome"]] == "error" for r in rows):
+            lines = data[:keep].splitlines(keepends=True)
+            kept = [
+                line for line, r in zip(lines[1:], rows, strict=True) if r[_I["outcome"]] != "error"
+            ]
+            self.dropped_errors = len(rows) - len(kept)
+            self.dropped_partial = len(data) - keep
+            rows = [r for r in rows if r[_I["outcome"]] != "error"]
+            _replace(self.path, lines[0] + b"".join(kept))
+        elif keep < len(data):
             self.dropped_partial = len(data) - keep
             with open(self.path, "r+b") as f:
                 f.truncate(keep)
@@ -187,6 +205,16 @@ class ResultsFile:
         self.close()
 
 
+def _replace(path: Path, data: bytes) -> None:
+    """Rewrite a file atomically: a kill leaves the old file or the new one, never a mix."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
 def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
     """Rewrite the CSV sorted by key (strategies in the given order first), atomically.
 
@@ -213,12 +241,7 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
         )
 
     body.sort(key=order)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8", newline="") as f:
-        f.write(header + "".join(body))
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    _replace(path, (header + "".join(body)).encode("utf-8"))
 
 
 def read_results(path: str | Path) -> pd.DataFrame:

@@ -33,6 +33,7 @@ class SweepReport:
     errors: int  # of those run now, rows with outcome error
     elapsed_s: float
     dropped_partial: int = 0  # bytes of a trailing partial line dropped on resume
+    dropped_errors: int = 0  # error rows dropped on resume, to run again (retry_errors)
 
     @property
     def rate(self) -> float:
@@ -61,16 +62,20 @@ def run_sweep(
     out: str | Path,
     resume: bool = False,
     overwrite: bool = False,
+    retry_errors: bool = False,
     progress: bool | None = None,
     episode_fn: EpisodeFn | None = None,
 ) -> SweepReport:
     """Run ``plan`` into the CSV ``out``. ``progress=None`` shows a bar when stderr is a TTY.
 
     ``episode_fn`` replaces :func:`parksim.episode.run_episode` (same signature; it must be
-    importable by the workers), for tests and instrumentation.
+    importable by the workers), for tests and instrumentation. ``retry_errors`` (with
+    ``resume``) drops the CSV's error rows and runs those episodes again.
     """
     start = time.perf_counter()
-    with ResultsFile(out, plan.scenario_hash, resume=resume, overwrite=overwrite) as results:
+    with ResultsFile(
+        out, plan.scenario_hash, resume=resume, overwrite=overwrite, retry_errors=retry_errors
+    ) as results:
         tasks = plan.tasks()
         todo = [t for t in tasks if plan.key(t) not in results.keys]
         report = SweepReport(
@@ -81,6 +86,7 @@ def run_sweep(
             errors=0,
             elapsed_s=0.0,
             dropped_partial=results.dropped_partial,
+            dropped_errors=results.dropped_errors,
         )
         bar = tqdm(
             total=len(todo),

@@ -44,3 +44,23 @@ def kill_sumo_in_one_episode(scenario, strategy, seed, backend="sumo", solver=No
 
         options["on_decision"] = die
     return run_episode(scenario, strategy, seed, backend, solver, **options)
+
+
+class Unpicklable:
+    """Copies fine (the record's asdict deep-copies), refuses to be pickled."""
+
+    def __deepcopy__(self, memo):
+        return self
+
+    def __reduce__(self):
+        raise TypeError("cannot pickle this on purpose")
+
+
+def unpicklable_row_in_one_episode(
+    scenario, strategy, seed, backend="graph", solver=None, **options
+):
+    """A row that cannot travel back from the worker: the machinery failed, not the episode."""
+    result = run_episode(scenario, strategy, seed, backend, solver, **options)
+    if strategy == CRASH_STRATEGY and seed == CRASH_SEED:
+        result.parked_node = Unpicklable()
+    return result

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import threading
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import psutil
@@ -205,3 +206,81 @@ def test_a_dask_worker_that_dies_mid_episode_is_an_error_row(small_scenario, tmp
     run_sweep(plan_sweep(small_scenario, **plan_args), clean)
     ok = _without(read_results(clean), CRASH_STRATEGY, CRASH_SEED)
     assert rows_of_frame(_without(frame, CRASH_STRATEGY, CRASH_SEED)) == rows_of_frame(ok)
+
+
+def test_a_row_that_cannot_be_pickled_stops_the_sweep_and_keeps_the_rows(small_scenario, tmp_path):
+    from sweep_faulty import unpicklable_row_in_one_episode
+
+    from parksim.experiments.execute import SweepAborted
+
+    plan = plan_sweep(small_scenario, strategies="prudent,meek", seeds="4", occupancies=[0.8])
+    plan = replace(plan, batch_size=1)
+    out = tmp_path / "abort.csv"
+    with pytest.raises(SweepAborted, match="pickle"):
+        run_sweep(plan, out, episode_fn=unpicklable_row_in_one_episode)
+    frame = read_results(out)
+    assert "error" not in set(frame["outcome"])  # not the episode's fault: no error row
+    assert len(frame) >= 1 and (frame["strategy"] == "prudent").any()
+    report = run_sweep(plan, out, resume=True)
+    assert report.skipped == len(frame) and len(read_results(out)) == report.planned
+
+
+def test_a_job_that_cannot_be_sent_exits_2_with_one_line(small_scenario, tmp_path, capsys):
+    import parksim.experiments.sweep as sweep_module
+    from parksim.cli import main
+
+    real = sweep_module.run_sweep
+
+    def unsendable(plan, out, **kwargs):
+        return real(plan, out, episode_fn=lambda *a, **k: None, **kwargs)
+
+    out = tmp_path / "x.csv"
+    args = ["sweep", str(small_scenario), "--strategies", "prudent", "--seeds", "2"]
+    try:
+        sweep_module.run_sweep = unsendable
+        code = main([*args, "--no-plot", "--out", str(out)])
+    finally:
+        sweep_module.run_sweep = real
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and "sweep stopped" in err[-1] and "--resume" in err[-1]
+    assert lines_of(out) == [lines_of(out)[0]]  # the header, and no error rows
+
+
+def test_retry_errors_runs_the_error_rows_again(small_scenario, tmp_path, capsys):
+    from parksim.cli import main
+
+    plan = plan_sweep(small_scenario, strategies="prudent,meek", seeds="4", occupancies=[0.8])
+    out, clean = tmp_path / "retry.csv", tmp_path / "clean.csv"
+    run_sweep(plan, out, episode_fn=raise_on_one_episode)
+    assert (read_results(out)["outcome"] == "error").sum() == 1
+    assert run_sweep(plan, out, resume=True).ran == 0  # plain resume keeps them
+    args = ["sweep", str(small_scenario), "--strategies", "prudent,meek", "--seeds", "4"]
+    args += ["--occupancy", "0.8", "--no-plot", "--out", str(out)]
+    assert main([*args, "--retry-errors"]) == 2  # needs --resume
+    assert main([*args, "--resume", "--retry-errors"]) == 0
+    assert "dropped 1 error rows" in capsys.readouterr().err
+    run_sweep(plan, clean)
+    assert rows_of(out) == rows_of(clean)
+    assert not out.with_name(out.name + ".tmp").exists()
+
+
+def test_a_dask_task_that_fails_outside_an_episode_stops_the_sweep(small_scenario, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    from sweep_faulty import unpicklable_row_in_one_episode
+
+    from parksim.experiments.execute import SweepAborted
+
+    plan = plan_sweep(small_scenario, strategies="prudent,meek", seeds="4", occupancies=[0.8])
+    out = tmp_path / "dask.csv"
+    with distributed.LocalCluster(
+        n_workers=1,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        silence_logs=40,
+    ) as cluster:
+        plan = replace(plan, scheduler=cluster.scheduler_address, batch_size=1)
+        with pytest.raises(SweepAborted, match="Dask"):
+            run_sweep(plan, out, episode_fn=unpicklable_row_in_one_episode)
+    assert "error" not in set(read_results(out)["outcome"])
