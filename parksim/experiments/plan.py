@@ -8,6 +8,7 @@ is ``1 - free_at_entry / n_spots``.
 
 from __future__ import annotations
 
+import importlib.util
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -123,12 +124,16 @@ def parse_occupancies(text: str | Sequence[float]) -> tuple[float, ...]:
     return _unique(values)
 
 
+SUMO_MODULES = ("libsumo", "sumolib")
+
+
+def missing_sumo() -> list[str]:
+    """The SUMO modules the SUMO backend needs that are not installed here."""
+    return [name for name in SUMO_MODULES if importlib.util.find_spec(name) is None]
+
+
 def sumo_available() -> bool:
-    try:
-        import parksim.sumo.episode  # noqa: F401
-    except ModuleNotFoundError:
-        return False
-    return True
+    return not missing_sumo()
 
 
 def plan_sweep(
@@ -155,7 +160,10 @@ def plan_sweep(
     if backend not in BACKENDS:
         raise PlanError(f"--backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
     if backend == "sumo" and not sumo_available():
-        raise PlanError("--backend sumo: the SUMO backend (parksim.sumo) is not installed here")
+        raise PlanError(
+            f"--backend sumo: SUMO is not installed here (no {', '.join(missing_sumo())} module);"
+            " install libsumo and sumolib, or use --backend graph"
+        )
     for name in strategies:
         check_strategy(name, allow_sumo=backend == "sumo")
     try:

@@ -128,3 +128,17 @@ def test_resume_completes_a_file_cut_inside_its_header(small_scenario, tmp_path)
     plan = plan_sweep(small_scenario, strategies="prudent", seeds="2", occupancies=[0.8])
     report = run_sweep(plan, out, resume=True)
     assert report.ran == 2 and lines_of(out)[0] == HEADER.strip()
+
+
+def test_a_sumo_sweep_without_sumo_fails_up_front(small_scenario, tmp_path, capsys, monkeypatch):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "libsumo" else real(name, *a)
+    )
+    out = tmp_path / "x.csv"
+    code = main(["sweep", str(small_scenario), "--backend", "sumo", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2 and "SUMO is not installed" in err and "libsumo" in err
+    assert not out.exists()
