@@ -31,7 +31,7 @@ def _plan(args: argparse.Namespace):
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from parksim.cli import BadInput
-    from parksim.experiments.execute import SweepAborted
+    from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.store import ResultsError
     from parksim.experiments.summary import format_table, write_summary
     from parksim.experiments.sweep import run_sweep
@@ -51,6 +51,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             retry_errors=args.retry_errors,
         )
     except ResultsError as err:
+        raise BadInput(str(err)) from None
+    except ClusterUnavailable as err:
         raise BadInput(str(err)) from None
     except SweepAborted as err:
         raise BadInput(

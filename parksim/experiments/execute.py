@@ -44,6 +44,37 @@ class SweepAborted(RuntimeError):
     """The executor failed (not an episode): the sweep stops; the rows written so far stay."""
 
 
+class ClusterUnavailable(SweepAborted):
+    """The Dask scheduler does not answer, or no worker joined it: nothing was run."""
+
+
+# How long to wait for the scheduler to answer, and then for a first worker to join it.
+DASK_CONNECT_TIMEOUT_S = 5.0
+DASK_WORKER_WAIT_S = 30.0
+
+
+def connect_dask(address: str):
+    """A client of the scheduler at ``address`` with at least one worker, or ClusterUnavailable."""
+    from distributed import Client
+
+    try:
+        client = Client(address, set_as_default=False, timeout=DASK_CONNECT_TIMEOUT_S)
+    except Exception as err:  # refused, unreachable, timed out, not a scheduler
+        raise ClusterUnavailable(
+            f"--scheduler {address}: the Dask scheduler does not answer ({_reason(err)})"
+        ) from None
+    try:
+        client.wait_for_workers(1, timeout=DASK_WORKER_WAIT_S)
+    except Exception as err:
+        with contextlib.suppress(Exception):
+            client.close()
+        raise ClusterUnavailable(
+            f"--scheduler {address}: no Dask worker joined within {DASK_WORKER_WAIT_S:g} s"
+            f" ({_reason(err)}); start workers with `dask worker {address} --nthreads 1`"
+        ) from None
+    return client
+
+
 def _reason(err: BaseException) -> str:
     text = " ".join(str(err).split())
     return f"{type(err).__name__}: {text}" if text else type(err).__name__
@@ -201,7 +232,10 @@ def run_local(
 
 
 def run_dask(
-    plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None = None
+    plan: SweepPlan,
+    tasks: Sequence[EpisodeTask],
+    episode_fn: EpisodeFn | None = None,
+    client=None,
 ) -> Iterator[list[dict]]:
     """Run on the Dask cluster at ``plan.scheduler``; yields the rows of each finished batch.
 
@@ -209,12 +243,15 @@ def run_dask(
     ``--nthreads 1`` for SUMO: a worker process holds one simulation at a time anyway.
     A batch that fails with ``KilledWorker`` may have shared its worker with the culprit, so its
     episodes become suspects: new batches wait, and once nothing else is in flight the suspects
-    run one at a time, alone on the cluster, where a death is theirs.
+    run one at a time, alone on the cluster, where a death is theirs. A ``client`` given (from
+    :func:`connect_dask`) stays open; otherwise one is connected here, and closed.
     """
-    from distributed import Client, as_completed
+    from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
-    client = Client(plan.scheduler, set_as_default=False)
+    own = client is None
+    if client is None:
+        client = connect_dask(plan.scheduler)
     in_flight: dict = {}  # future -> its episodes
     alone: set = set()  # futures of suspects that ran with nothing else in flight
     try:
@@ -263,15 +300,19 @@ def run_dask(
         with contextlib.suppress(Exception):
             if in_flight:
                 client.cancel(list(in_flight))
-        with contextlib.suppress(Exception):
-            client.close()
+        if own:
+            with contextlib.suppress(Exception):
+                client.close()
 
 
 def execute(
-    plan: SweepPlan, tasks: Sequence[EpisodeTask], episode_fn: EpisodeFn | None = None
+    plan: SweepPlan,
+    tasks: Sequence[EpisodeTask],
+    episode_fn: EpisodeFn | None = None,
+    client=None,
 ) -> Iterator[list[dict]]:
     if not tasks:
         return iter(())
     if plan.scheduler:
-        return run_dask(plan, tasks, episode_fn)
+        return run_dask(plan, tasks, episode_fn, client)
     return run_local(plan, tasks, episode_fn)

@@ -92,7 +92,10 @@ class ResultsFile:
         self.dropped_partial = 0  # bytes of a trailing partial line dropped on resume
         self.dropped_errors = 0  # error rows dropped on resume (retry_errors)
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        # a file holding only the header (a sweep stopped before its first row) counts as empty
         exists = self.path.exists() and self.path.stat().st_size > 0
+        if exists and self.path.stat().st_size == len(HEADER):
+            exists = self.path.read_bytes() != HEADER.encode("utf-8")
         if exists and not resume and not overwrite:
             raise ResultsError(
                 f"{self.path}: already exists; add --resume to complete it, or --overwrite to"

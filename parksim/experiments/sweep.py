@@ -18,7 +18,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from parksim.experiments.execute import execute
+from parksim.experiments.execute import connect_dask, execute
 from parksim.experiments.plan import SweepPlan
 from parksim.experiments.store import ResultsFile, sort_results
 from parksim.experiments.worker import EpisodeFn
@@ -73,6 +73,17 @@ def run_sweep(
     ``resume``) drops the CSV's error rows and runs those episodes again.
     """
     start = time.perf_counter()
+    # the cluster first: one that is not there must not leave (or touch) a results file
+    client = connect_dask(plan.scheduler) if plan.scheduler else None
+    try:
+        return _run(plan, out, resume, overwrite, retry_errors, progress, episode_fn, client, start)
+    finally:
+        if client is not None:
+            with contextlib.suppress(Exception):
+                client.close()
+
+
+def _run(plan, out, resume, overwrite, retry_errors, progress, episode_fn, client, start):
     with ResultsFile(
         out, plan.scenario_hash, resume=resume, overwrite=overwrite, retry_errors=retry_errors
     ) as results:
@@ -99,7 +110,7 @@ def run_sweep(
         )
         try:
             with _sigterm_as_interrupt(), bar:
-                for rows in execute(plan, todo, episode_fn):
+                for rows in execute(plan, todo, episode_fn, client):
                     results.append(rows)
                     report.ran += len(rows)
                     report.errors += sum(1 for r in rows if r["outcome"] == "error")

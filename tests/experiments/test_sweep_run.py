@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -160,3 +161,62 @@ def test_cli_runs_as_a_module(small_scenario, tmp_path):
     )
     assert done.returncode == 0, done.stderr
     assert len(lines_of(out)) == 1 + 2 * 2
+
+
+def test_a_scheduler_that_does_not_answer_exits_2_quickly_and_leaves_no_file(
+    small_scenario, tmp_path
+):
+    pytest.importorskip("distributed")
+    out = tmp_path / "dask.csv"
+    start = time.monotonic()
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "parksim.cli",
+            "sweep",
+            str(small_scenario),
+            "--scheduler",
+            "tcp://127.0.0.1:1",
+            "--no-plot",
+            "--out",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert time.monotonic() - start < 15
+    assert done.returncode == 2, done.stderr
+    last = done.stderr.strip().splitlines()[-1]
+    assert (
+        last.startswith("parksim: error: --scheduler tcp://127.0.0.1:1:")
+        and "Traceback" not in done.stderr
+    )
+    assert not out.exists()
+
+
+def test_a_cluster_without_workers_fails_clearly(small_scenario, tmp_path, monkeypatch):
+    distributed = pytest.importorskip("distributed")
+    from parksim.experiments import execute
+    from parksim.experiments.execute import ClusterUnavailable
+
+    monkeypatch.setattr(execute, "DASK_WORKER_WAIT_S", 0.5)
+    out = tmp_path / "dask.csv"
+    with distributed.LocalCluster(
+        n_workers=0, host="127.0.0.1", dashboard_address=None, silence_logs=40
+    ) as cluster:
+        plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
+        with pytest.raises(ClusterUnavailable, match="no Dask worker joined"):
+            run_sweep(plan, out)
+    assert not out.exists()
+
+
+def test_a_header_only_csv_counts_as_empty(small_scenario, tmp_path):
+    from parksim.experiments.store import HEADER
+
+    out = tmp_path / "sweep.csv"
+    out.write_text(HEADER)
+    plan = plan_sweep(small_scenario, strategies="prudent", seeds="2", occupancies=[0.8])
+    assert run_sweep(plan, out).ran == 2
