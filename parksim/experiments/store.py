@@ -70,8 +70,56 @@ def line_key(fields: Sequence[str]) -> EpisodeKey:
     )
 
 
-def _parse_lines(text: str) -> list[list[str]]:
-    return list(csv.reader(io.StringIO(text)))
+def check_results(path: str | Path, data: bytes) -> list[list[str]]:
+    """Validate a sweep CSV's bytes; its rows' fields (without the header), or ResultsError.
+
+    The one check for both readers (``parksim plot``/summary and ``--resume``): UTF-8 text, the
+    sweep header on line 1, then one row per line, each with every column, numeric keys, and no
+    episode twice; no repeated header, no blank line. Messages name the file and the line.
+    """
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = data[: err.start].count(b"\n") + 1
+        raise ResultsError(f"{path}:{line}: not UTF-8 text ({err.reason})") from None
+    if not text:
+        raise ResultsError(f"{path}:1: empty file, not a parksim sweep CSV (no header line)")
+    lines = text.split("\n")
+    if lines[-1] == "":
+        lines.pop()  # the newline that ends the last line
+    if lines[0] + "\n" != HEADER:
+        raise ResultsError(
+            f"{path}:1: not a parksim sweep CSV of this version (its header differs from the"
+            " episode record's columns)"
+        )
+    rows: list[list[str]] = []
+    seen: dict[EpisodeKey, int] = {}
+    for number, line in enumerate(lines[1:], start=2):
+        where = f"{path}:{number}"
+        if not line.strip():
+            raise ResultsError(f"{where}: blank line (a sweep CSV has one row on every line)")
+        if line + "\n" == HEADER:
+            raise ResultsError(f"{where}: the header line again (two CSVs pasted together?)")
+        fields = next(csv.reader([line]))
+        if len(fields) != len(COLUMNS):
+            raise ResultsError(f"{where}: a row has {len(fields)} fields, expected {len(COLUMNS)}")
+        try:
+            key = line_key(fields)
+        except ValueError:
+            raise ResultsError(
+                f"{where}: seed {fields[_I['seed']]!r} and occupancy"
+                f" {fields[_I['occupancy']]!r} must be numbers"
+            ) from None
+        if not math.isfinite(key.occupancy):
+            raise ResultsError(f"{where}: occupancy {fields[_I['occupancy']]!r} is not finite")
+        if key in seen:
+            raise ResultsError(
+                f"{where}: episode {key.strategy}/occupancy {key.occupancy:g}/seed {key.seed}"
+                f" again (first on line {seen[key]})"
+            )
+        seen[key] = number
+        rows.append(fields)
+    return rows
 
 
 class ResultsFile:
@@ -133,7 +181,7 @@ class ResultsFile:
                 " from the episode record's columns); write to a new --out"
             )
         keep = data.rfind(b"\n") + 1
-        rows = self._check(data[:keep])
+        rows = check_results(self.path, data[:keep])
         hashes = {r[_I["scenario_hash"]] for r in rows}
         other = hashes - {self.scenario_hash}
         if other:
@@ -159,21 +207,6 @@ class ResultsFile:
                 os.fsync(f.fileno())
         for fields in rows:
             self.keys.add(line_key(fields))
-
-    def _check(self, data: bytes) -> list[list[str]]:
-        """The rows (without the header) of whole lines that start with the sweep header."""
-        try:
-            text = data.decode("utf-8")
-        except UnicodeDecodeError as err:
-            line = data[: err.start].count(b"\n") + 1
-            raise ResultsError(f"{self.path}:{line}: not UTF-8 text ({err.reason})") from None
-        rows = _parse_lines(text)[1:]
-        for number, fields in enumerate(rows, start=2):
-            if len(fields) != len(COLUMNS):
-                raise ResultsError(
-                    f"{self.path}:{number}: a row has {len(fields)} fields, expected {len(COLUMNS)}"
-                )
-        return rows
 
     def _rewrite(self, data: bytes) -> None:
         with open(self.path, "wb") as f:
@@ -252,8 +285,13 @@ def read_results(path: str | Path) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise ResultsError(f"{path}: no such results file")
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise ResultsError(f"{path}: cannot read it ({err.strerror or err})") from None
+    check_results(path, data)
     frame = pd.read_csv(
-        path,
+        io.BytesIO(data),
         dtype={c: str for c in STRING_COLUMNS},
         keep_default_na=False,
         na_values={c: [""] for c in COLUMNS if c not in STRING_COLUMNS},

@@ -142,3 +142,46 @@ def test_a_sumo_sweep_without_sumo_fails_up_front(small_scenario, tmp_path, caps
     err = capsys.readouterr().err
     assert code == 2 and "SUMO is not installed" in err and "libsumo" in err
     assert not out.exists()
+
+
+def _seed_to_text(line: bytes) -> bytes:
+    from parksim.record import COLUMNS
+
+    fields = line.decode().rstrip("\n").split(",")
+    fields[COLUMNS.index("seed")] = "two"
+    return (",".join(fields) + "\n").encode()
+
+
+BAD_CSVS = {
+    # name: (lines -> bad lines, the line the message names)
+    "repeated header": (lambda ls: ls[:2] + [ls[0]] + ls[2:], 3),
+    "short row": (lambda ls: ls[:2] + [b"prudent,1,2\n"] + ls[2:], 3),
+    "non-numeric seed": (lambda ls: ls[:1] + [_seed_to_text(ls[1])] + ls[2:], 2),
+    "duplicate key": (lambda ls: ls + [ls[1]], 4),
+    "blank line": (lambda ls: ls[:2] + [b"\n"] + ls[2:], 3),
+    "not utf-8": (lambda ls: ls[:2] + [b"\xff" + ls[2]], 3),
+}
+
+
+@pytest.mark.parametrize("case", BAD_CSVS)
+def test_bad_csvs_exit_2_naming_file_and_line(small_scenario, tmp_path, capsys, case):
+    edit, line = BAD_CSVS[case]
+    out = tmp_path / "bad.csv"
+    args = ["sweep", str(small_scenario), "--strategies", "prudent", "--seeds", "2"]
+    args += ["--occupancy", "0.8", "--no-plot", "--out", str(out)]
+    assert main(args) == 0
+    capsys.readouterr()
+    bad = b"".join(edit(out.read_bytes().splitlines(keepends=True)))
+    out.write_bytes(bad)
+    for command in (["plot", str(out)], [*args, "--resume"]):
+        assert main(command) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) <= 2 and f"{out}:{line}:" in err[-1], (command[0], err)
+        assert out.read_bytes() == bad
+
+
+def test_plot_of_an_empty_file_exits_2(tmp_path, capsys):
+    out = tmp_path / "empty.csv"
+    out.write_bytes(b"")
+    assert main(["plot", str(out)]) == 2
+    assert f"{out}:1: empty file" in capsys.readouterr().err
