@@ -29,7 +29,6 @@ from parksim.experiments.plan import sumo_available  # noqa: E402
 from parksim.experiments.store import read_results  # noqa: E402
 
 SCENARIO = ROOT / "scenarios" / "paper_ivc.toml"
-OCCUPANCY = 1 - 42 / 180  # the scenario's own 42 free spots of 180
 
 
 def bench(backend: str, workers: int, episodes: int) -> dict:
@@ -37,7 +36,6 @@ def bench(backend: str, workers: int, episodes: int) -> dict:
         SCENARIO,
         strategies=["guarded"],
         seeds=f"0..{episodes - 1}",
-        occupancies=[OCCUPANCY],
         backend=backend,
         workers=workers,
         solver="exact",

@@ -228,7 +228,12 @@ SCHEMA: dict[str, dict[str, Key]] = {
             "Strategies compared (same occupancy per seed).",
         ),
         "seeds": Key("str", "0..49", "Seeds: 'A..B' (inclusive) or a count 'N' (0..N-1)."),
-        "occupancy": Key("list[float]", [0.8], "Occupied fractions to sweep (random occupancy)."),
+        "occupancy": Key(
+            "list[float]",
+            [],
+            "Occupied fractions to sweep, each as a random occupancy; empty or absent: the"
+            " scenario's own [occupancy], recorded as its realised fraction 1 - free/n_spots.",
+        ),
         "backend": Key("str", "graph", "graph or sumo.", choices=("graph", "sumo")),
         "workers": Key("int", 1, "Local worker processes.", minimum=1),
     },
@@ -266,7 +271,7 @@ class TrafficSettings:
 class SweepSpec:
     strategies: tuple[str, ...] = ("guarded", "secure", "prudent", "meek", "oracle")
     seeds: str = "0..49"
-    occupancy: tuple[float, ...] = (0.8,)
+    occupancy: tuple[float, ...] = ()  # empty: the scenario's own [occupancy]
     backend: str = "graph"
     workers: int = 1
 

@@ -106,11 +106,15 @@ def make_job(
         solver_override=plan.solver_override,
         tasks=tuple(tasks),
         episode_fn=episode_fn,
+        own_occupancy=plan.own_occupancy,
     )
 
 
 def error_rows(plan: SweepPlan, tasks: Sequence[EpisodeTask], message: str) -> list[dict]:
-    return [error_result(plan.scenario, plan.backend, plan.solver, t, message).row() for t in tasks]
+    return [
+        error_result(plan.scenario, plan.backend, plan.solver, t, message, plan.own_occupancy).row()
+        for t in tasks
+    ]
 
 
 def _mp_context():
@@ -140,7 +144,7 @@ class LocalPool:
             os.getpid(),
             self.plan.scenario_content,
             self.plan.scenario_path,
-            self.plan.occupancies,
+            () if self.plan.own_occupancy else self.plan.occupancies,
         )
         return ProcessPoolExecutor(
             max_workers=workers, mp_context=self.ctx, initializer=init_worker, initargs=initargs

@@ -3,7 +3,9 @@
 An episode is identified by its :class:`EpisodeKey` (strategy, occupancy, seed, backend,
 solver): the key the CSV is resumed by. ``occupancy`` is the swept (nominal) occupied fraction,
 which is what a sweep's rows record in their ``occupancy`` column; the realised fraction at entry
-is ``1 - free_at_entry / n_spots``.
+is ``1 - free_at_entry / n_spots``. A sweep that names no occupancy (neither ``--occupancy`` nor
+``sweep.occupancy``) runs the scenario's own ``[occupancy]`` as declared, and records (and keys)
+its realised fraction.
 """
 
 from __future__ import annotations
@@ -66,6 +68,9 @@ class SweepPlan:
     workers: int
     scheduler: str | None = None
     batch_size: int | None = None  # episodes per task; None chooses one from the sweep's size
+    # no occupancy swept: the scenario's own [occupancy], keyed by its realised fraction (the
+    # plan's one occupancy)
+    own_occupancy: bool = False
 
     def tasks(self) -> list[EpisodeTask]:
         """Every episode, strategy-major: the order the final CSV is sorted in."""
@@ -124,6 +129,14 @@ def parse_occupancies(text: str | Sequence[float]) -> tuple[float, ...]:
     return _unique(values)
 
 
+def realised_occupancy(scenario: Scenario) -> float:
+    """The occupied fraction the scenario's own [occupancy] gives: 1 - free / n_spots."""
+    from parksim.occupancy import free_spot_count
+
+    lot = scenario.lot()
+    return occupancy_key(1.0 - free_spot_count(lot, scenario.occupancy) / lot.n_spots)
+
+
 SUMO_MODULES = ("libsumo", "sumolib")
 
 
@@ -170,7 +183,11 @@ def plan_sweep(
         seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))
     except ValueError as err:
         raise PlanError(f"--seeds: {err}") from None
-    occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
+    own = occupancies is None and not spec.occupancy
+    if own:
+        occ = (realised_occupancy(scenario),)
+    else:
+        occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
     if solver is not None:
         check_solver(solver)
     workers = spec.workers if workers is None else workers
@@ -191,6 +208,7 @@ def plan_sweep(
         workers=workers,
         scheduler=scheduler or None,
         batch_size=batch_size,
+        own_occupancy=own,
     )
 
 

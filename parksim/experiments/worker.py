@@ -40,6 +40,12 @@ class BatchJob:
     solver_override: str | None  # what run_episode is given
     tasks: tuple[EpisodeTask, ...]
     episode_fn: EpisodeFn | None = None  # None: parksim.episode.run_episode
+    own_occupancy: bool = False  # the scenario's own [occupancy], not task.occupancy
+
+
+def sized(scenario: Scenario, occupancy: float, own_occupancy: bool) -> Scenario:
+    """The scenario an episode runs: as declared, or with the swept occupied fraction."""
+    return scenario if own_occupancy else scenario.with_occupancy(occupancy)
 
 
 def scenario_from_bytes(content: bytes, source: str) -> Scenario:
@@ -79,18 +85,23 @@ def sumo_version() -> str:
 
 
 def error_result(
-    scenario: Scenario, backend: str, solver: str, task: EpisodeTask, message: str
+    scenario: Scenario,
+    backend: str,
+    solver: str,
+    task: EpisodeTask,
+    message: str,
+    own_occupancy: bool = False,
 ) -> EpisodeResult:
     """The row of an episode that did not reach an outcome."""
-    sized = scenario.with_occupancy(task.occupancy)
-    lot = sized.lot()
+    episode_scenario = sized(scenario, task.occupancy, own_occupancy)
+    lot = episode_scenario.lot()
     return EpisodeResult(
         scenario=scenario.name,
         backend=backend,
         strategy=task.strategy,
         seed=int(task.seed),
         n_spots=lot.n_spots,
-        free_at_entry=free_spot_count(lot, sized.occupancy),
+        free_at_entry=free_spot_count(lot, episode_scenario.occupancy),
         outcome="error",
         solver=key_solver(task.strategy, solver),
         occupancy=float(task.occupancy),
@@ -118,7 +129,7 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
         from parksim.episode import run_episode as episode_fn
     try:
         result = episode_fn(
-            scenario.with_occupancy(task.occupancy),
+            sized(scenario, task.occupancy, job.own_occupancy),
             task.strategy,
             int(task.seed),
             job.backend,
@@ -133,9 +144,8 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
                 f"episode returned the row of {result.strategy}/{result.seed}/{result.backend}"
             )
     except Exception as err:  # the episode's fault, not the sweep's: record it and go on
-        result = error_result(
-            scenario, job.backend, job.solver, task, f"{type(err).__name__}: {err}"
-        )
+        message = f"{type(err).__name__}: {err}"
+        result = error_result(scenario, job.backend, job.solver, task, message, job.own_occupancy)
     return keyed_row(result, job, task)
 
 
@@ -184,6 +194,8 @@ def warm_up(scenario_content: bytes, source: str, occupancies: Sequence[float]) 
     scenario = scenario_from_bytes(scenario_content, source)
     for occ in occupancies:
         scenario.with_occupancy(occ).context()
+    if not occupancies:  # the scenario's own occupancy
+        scenario.context()
 
 
 def init_worker(

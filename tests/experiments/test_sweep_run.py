@@ -220,3 +220,28 @@ def test_a_header_only_csv_counts_as_empty(small_scenario, tmp_path):
     out.write_text(HEADER)
     plan = plan_sweep(small_scenario, strategies="prudent", seeds="2", occupancies=[0.8])
     assert run_sweep(plan, out).ran == 2
+
+
+def test_a_sweep_without_occupancy_runs_the_scenarios_own(small_scenario, tmp_path):
+    text = small_scenario.read_text()
+    text = text.replace("free_fraction = 0.2", "free_count = 5").replace(
+        "occupancy = [0.5, 0.8, 0.95]\n", ""
+    )
+    small_scenario.write_text(text)
+    plan = plan_sweep(small_scenario, strategies="prudent,oracle", seeds="3")
+    assert plan.own_occupancy and plan.occupancies == (round(1 - 5 / 56, 9),)
+    out = tmp_path / "own.csv"
+    run_sweep(plan, out)
+    frame = read_results(out)
+    assert (frame["free_at_entry"] == 5).all() and len(frame) == 6
+    assert set(frame["occupancy"]) == {round(1 - 5 / 56, 9)}
+    assert run_sweep(plan, out, resume=True).ran == 0  # keyed deterministically
+    explicit = plan_sweep(small_scenario, strategies="prudent", seeds="3", occupancies="0.5")
+    assert not explicit.own_occupancy
+    run_sweep(explicit, tmp_path / "half.csv")
+    assert (read_results(tmp_path / "half.csv")["free_at_entry"] == 28).all()
+
+
+def test_paper_ivc_sweeps_its_own_42_free_spots():
+    plan = plan_sweep(ROOT / "scenarios" / "paper_ivc.toml")
+    assert plan.own_occupancy and plan.occupancies == (round(1 - 42 / 180, 9),)
