@@ -126,7 +126,7 @@ def parse_occupancies(text: str | Sequence[float]) -> tuple[float, ...]:
     for v in values:
         if not (math.isfinite(v) and 0.0 <= v <= 1.0):
             raise PlanError(f"--occupancy: expected fractions in [0, 1], got {v:g}")
-    return _unique(values)
+    return _unique([occupancy_key(v) for v in values])  # one episode per key, the key's value
 
 
 def realised_occupancy(scenario: Scenario) -> float:

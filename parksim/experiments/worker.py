@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from parksim import __version__
-from parksim.experiments.plan import EpisodeTask, key_solver
+from parksim.experiments.plan import EpisodeTask, key_solver, occupancy_key
 from parksim.occupancy import free_spot_count
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario, parse_scenario
@@ -104,7 +104,7 @@ def error_result(
         free_at_entry=free_spot_count(lot, episode_scenario.occupancy),
         outcome="error",
         solver=key_solver(task.strategy, solver),
-        occupancy=float(task.occupancy),
+        occupancy=occupancy_key(task.occupancy),
         error=one_line(message),
         parksim_version=__version__,
         sumo_version=sumo_version() if backend == "sumo" else "",
@@ -114,7 +114,7 @@ def error_result(
 
 def keyed_row(result: EpisodeResult, job: BatchJob, task: EpisodeTask) -> dict:
     """The CSV row, with the sweep's key columns: the nominal occupancy, the key's solver."""
-    result.occupancy = float(task.occupancy)
+    result.occupancy = occupancy_key(task.occupancy)
     result.solver = key_solver(task.strategy, job.solver)
     if job.backend == "sumo" and not result.sumo_version:
         result.sumo_version = sumo_version()

@@ -245,3 +245,16 @@ def test_a_sweep_without_occupancy_runs_the_scenarios_own(small_scenario, tmp_pa
 def test_paper_ivc_sweeps_its_own_42_free_spots():
     plan = plan_sweep(ROOT / "scenarios" / "paper_ivc.toml")
     assert plan.own_occupancy and plan.occupancies == (round(1 - 42 / 180, 9),)
+
+
+def test_occupancies_with_the_same_key_run_once(small_scenario, tmp_path):
+    plan = plan_sweep(
+        small_scenario, strategies="prudent", seeds="2", occupancies="0.8,0.8000000001,0.80"
+    )
+    assert plan.occupancies == (0.8,) and len(plan.tasks()) == 2
+    out = tmp_path / "dup.csv"
+    run_sweep(plan, out)
+    assert list(read_results(out)["occupancy"]) == [0.8, 0.8]
+    odd = plan_sweep(small_scenario, strategies="prudent", seeds="1", occupancies="0.12345678912")
+    run_sweep(odd, tmp_path / "odd.csv")
+    assert lines_of(tmp_path / "odd.csv")[1].count(",0.123456789,") == 1
