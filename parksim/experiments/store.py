@@ -139,6 +139,20 @@ class ResultsFile:
         self.keys: set[EpisodeKey] = set()
         self.dropped_partial = 0  # bytes of a trailing partial line dropped on resume
         self.dropped_errors = 0  # error rows dropped on resume (retry_errors)
+        self._fd = -1
+        if self.path.is_dir():
+            raise ResultsError(
+                f"{self.path}: is a directory; --out names the CSV file to write, e.g."
+                f" {self.path / 'sweep.csv'}"
+            )
+        try:
+            self._open(resume, overwrite)
+        except OSError as err:  # under a regular file, not writable, no space, ...
+            raise ResultsError(
+                f"{self.path}: cannot write the results there ({err.strerror or err})"
+            ) from None
+
+    def _open(self, resume: bool, overwrite: bool) -> None:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         # a file holding only the header (a sweep stopped before its first row) counts as empty
         exists = self.path.exists() and self.path.stat().st_size > 0

@@ -185,3 +185,19 @@ def test_plot_of_an_empty_file_exits_2(tmp_path, capsys):
     out.write_bytes(b"")
     assert main(["plot", str(out)]) == 2
     assert f"{out}:1: empty file" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("where", ["under a file", "a directory", "unwritable"])
+def test_bad_out_paths_exit_2_with_the_reason(small_scenario, tmp_path, capsys, where):
+    (tmp_path / "file").write_text("x")
+    out = {
+        "under a file": tmp_path / "file" / "sweep.csv",
+        "a directory": tmp_path,
+        "unwritable": "/proc/parksim-sweep.csv",
+    }[where]
+    code = main(["sweep", str(small_scenario), "--seeds", "1", "--no-plot", "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err[-1].startswith(f"parksim: error: {out}: ")
+    expected = "is a directory" if where == "a directory" else "cannot write the results there ("
+    assert expected in err[-1]
+    assert (tmp_path / "file").read_text() == "x"
