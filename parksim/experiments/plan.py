@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from parksim.episode import BACKENDS
-from parksim.planners import SOLVERS, check_solver, check_strategy
+from parksim.planners import SOLVERS, SUMO_ONLY_STRATEGIES, check_solver, check_strategy
 from parksim.scenario import Scenario, load_scenario, parse_seeds
 
 GAME_STRATEGIES = ("guarded", "secure")  # the strategies whose rows name a solver
@@ -178,6 +178,11 @@ def plan_sweep(
             " install libsumo and sumolib, or use --backend graph"
         )
     for name in strategies:
+        if name in SUMO_ONLY_STRATEGIES and backend != "sumo":
+            raise PlanError(
+                f"--strategies: {name} needs --backend sumo (it is SUMO's own rerouting), got"
+                f" --backend {backend}"
+            )
         check_strategy(name, allow_sumo=backend == "sumo")
     try:
         seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))

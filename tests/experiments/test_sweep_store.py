@@ -54,7 +54,8 @@ def test_resume_refuses_a_file_that_is_not_a_sweep_csv(tmp_path):
     "extra, message",
     [
         (["--strategies", "guarded,nosuch"], "expected one of guarded, secure"),
-        (["--strategies", "sumo-reroute"], "got 'sumo-reroute'"),
+        (["--strategies", "sumo-reroute"], "sumo-reroute needs --backend sumo"),
+        (["--strategies", "sumo-reroute", "--backend", "graph"], "needs --backend sumo"),
         (["--seeds", "5..2"], "--seeds"),
         (["--occupancy", "0.5,1.5"], "--occupancy"),
         (["--occupancy", "most"], "--occupancy"),
