@@ -17,7 +17,13 @@ from parksim import __version__
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE
 from parksim.occupancy import PLANNER_STREAM, draw_free_spots, free_per_node, stream
-from parksim.planners import Decision, Planner, check_strategy, make_planner
+from parksim.planners import (
+    SOLVER_STRATEGIES,
+    Decision,
+    Planner,
+    check_strategy,
+    make_planner,
+)
 from parksim.planners.oracle import OraclePlanner
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario
@@ -72,7 +78,7 @@ def base_record(scenario: Scenario, strategy: str, seed: int, backend: str, solv
         scenario=scenario.name,
         backend=backend,
         strategy=strategy,
-        solver=solver if strategy in ("guarded", "secure") else "",
+        solver=solver if strategy in SOLVER_STRATEGIES else "",
         seed=seed,
         n_spots=lot.n_spots,
         parksim_version=__version__,

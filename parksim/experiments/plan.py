@@ -18,10 +18,16 @@ from pathlib import Path
 from typing import NamedTuple
 
 from parksim.episode import BACKENDS
-from parksim.planners import SOLVERS, SUMO_ONLY_STRATEGIES, check_solver, check_strategy
+from parksim.planners import (
+    SOLVER_STRATEGIES,
+    SOLVERS,
+    SUMO_ONLY_STRATEGIES,
+    check_solver,
+    check_strategy,
+)
 from parksim.scenario import Scenario, load_scenario, parse_seeds
 
-GAME_STRATEGIES = ("guarded", "secure")  # the strategies whose rows name a solver
+GAME_STRATEGIES = SOLVER_STRATEGIES  # the strategies whose rows name a solver
 
 
 class PlanError(ValueError):

@@ -31,6 +31,8 @@ _BUILDERS: dict[str, Callable[[PlanContext], Planner]] = {
 # Strategies run by the planner interface; "sumo-reroute" exists on the SUMO backend only.
 STRATEGIES: tuple[str, ...] = (*_BUILDERS, "oracle")
 SUMO_ONLY_STRATEGIES: tuple[str, ...] = ("sumo-reroute",)
+# The strategies that take a game solver (and whose rows name it); "expected" takes none.
+SOLVER_STRATEGIES: tuple[str, ...] = ("guarded", "secure")
 
 
 class UnknownStrategy(ValueError):

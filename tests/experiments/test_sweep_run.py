@@ -258,3 +258,13 @@ def test_occupancies_with_the_same_key_run_once(small_scenario, tmp_path):
     odd = plan_sweep(small_scenario, strategies="prudent", seeds="1", occupancies="0.12345678912")
     run_sweep(odd, tmp_path / "odd.csv")
     assert lines_of(tmp_path / "odd.csv")[1].count(",0.123456789,") == 1
+
+
+def test_the_episode_and_the_sweep_share_the_solver_strategies():
+    import parksim.episode
+    from parksim.experiments import plan
+    from parksim.planners import SOLVER_STRATEGIES
+
+    assert plan.GAME_STRATEGIES is SOLVER_STRATEGIES
+    assert parksim.episode.SOLVER_STRATEGIES is SOLVER_STRATEGIES
+    assert plan.key_solver("expected", "exact") == ""
