@@ -42,3 +42,9 @@ def rows_of(path: Path) -> set[tuple]:
 
 def lines_of(path: Path) -> list[str]:
     return Path(path).read_text(encoding="utf-8").splitlines()
+
+
+def sorted_rows_of(path: Path) -> list[tuple]:
+    """A sweep CSV as a sorted list of rows (duplicates count), without the timing columns."""
+    frame = read_results(path)[list(DETERMINISTIC_COLUMNS)]
+    return sorted(frame.astype(str).itertuples(index=False, name=None))

@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 import pytest
-from sweep_support import lines_of, rows_of
+from sweep_support import lines_of, rows_of, sorted_rows_of
 
 from parksim.cli import main
 from parksim.experiments import plan_sweep, run_sweep
@@ -104,7 +104,7 @@ def test_same_rows_on_a_dask_local_cluster(small_scenario, tmp_path):
         plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
         report = run_sweep(plan, dask)
     assert report.ran == report.planned and report.errors == 0
-    assert rows_of(local) == rows_of(dask)
+    assert sorted_rows_of(local) == sorted_rows_of(dask)
 
 
 def test_cli_sweep_writes_csv_summary_and_plots(small_scenario, tmp_path, capsys):

@@ -55,3 +55,23 @@ def test_a_worker_whose_sumo_is_killed_mid_episode_is_an_error_row(tmp_path):
         (CRASH_STRATEGY, CRASH_SEED)
     ]
     assert (frame.drop(errors.index)["outcome"] == "parked").all()
+
+
+@pytest.mark.sumo
+def test_a_sumo_sweep_gives_the_same_rows_with_one_and_two_workers(tmp_path):
+    from tests.experiments.sweep_support import sorted_rows_of
+
+    rows = []
+    for workers in (1, 2):
+        plan = plan_sweep(
+            ROOT / "scenarios" / "paper_iva.toml",
+            strategies="prudent,guarded",
+            seeds="2",
+            occupancies=[0.8],
+            backend="sumo",
+            workers=workers,
+        )
+        out = tmp_path / f"sumo{workers}.csv"
+        assert run_sweep(plan, out).errors == 0
+        rows.append(sorted_rows_of(out))
+    assert rows[0] == rows[1] and len(rows[0]) == 4
