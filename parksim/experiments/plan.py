@@ -3,11 +3,14 @@
 An episode is identified by its :class:`EpisodeKey` (strategy, occupancy, seed, backend,
 solver): the key the CSV is resumed by. ``occupancy`` is the swept (nominal) occupied fraction,
 which is what a sweep's rows record in their ``occupancy`` column; the realised fraction at entry
-is ``1 - free_at_entry / n_spots``.
+is ``1 - free_at_entry / n_spots``. A sweep that names no occupancy (neither ``--occupancy`` nor
+``sweep.occupancy``) runs the scenario's own ``[occupancy]`` as declared, and records (and keys)
+its realised fraction.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -15,10 +18,16 @@ from pathlib import Path
 from typing import NamedTuple
 
 from parksim.episode import BACKENDS
-from parksim.planners import SOLVERS, check_solver, check_strategy
+from parksim.planners import (
+    SOLVER_STRATEGIES,
+    SOLVERS,
+    SUMO_ONLY_STRATEGIES,
+    check_solver,
+    check_strategy,
+)
 from parksim.scenario import Scenario, load_scenario, parse_seeds
 
-GAME_STRATEGIES = ("guarded", "secure")  # the strategies whose rows name a solver
+GAME_STRATEGIES = SOLVER_STRATEGIES  # the strategies whose rows name a solver
 
 
 class PlanError(ValueError):
@@ -65,6 +74,9 @@ class SweepPlan:
     workers: int
     scheduler: str | None = None
     batch_size: int | None = None  # episodes per task; None chooses one from the sweep's size
+    # no occupancy swept: the scenario's own [occupancy], keyed by its realised fraction (the
+    # plan's one occupancy)
+    own_occupancy: bool = False
 
     def tasks(self) -> list[EpisodeTask]:
         """Every episode, strategy-major: the order the final CSV is sorted in."""
@@ -120,15 +132,27 @@ def parse_occupancies(text: str | Sequence[float]) -> tuple[float, ...]:
     for v in values:
         if not (math.isfinite(v) and 0.0 <= v <= 1.0):
             raise PlanError(f"--occupancy: expected fractions in [0, 1], got {v:g}")
-    return _unique(values)
+    return _unique([occupancy_key(v) for v in values])  # one episode per key, the key's value
+
+
+def realised_occupancy(scenario: Scenario) -> float:
+    """The occupied fraction the scenario's own [occupancy] gives: 1 - free / n_spots."""
+    from parksim.occupancy import free_spot_count
+
+    lot = scenario.lot()
+    return occupancy_key(1.0 - free_spot_count(lot, scenario.occupancy) / lot.n_spots)
+
+
+SUMO_MODULES = ("libsumo", "sumolib")
+
+
+def missing_sumo() -> list[str]:
+    """The SUMO modules the SUMO backend needs that are not installed here."""
+    return [name for name in SUMO_MODULES if importlib.util.find_spec(name) is None]
 
 
 def sumo_available() -> bool:
-    try:
-        import parksim.sumo.episode  # noqa: F401
-    except ModuleNotFoundError:
-        return False
-    return True
+    return not missing_sumo()
 
 
 def plan_sweep(
@@ -155,14 +179,26 @@ def plan_sweep(
     if backend not in BACKENDS:
         raise PlanError(f"--backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
     if backend == "sumo" and not sumo_available():
-        raise PlanError("--backend sumo: the SUMO backend (parksim.sumo) is not installed here")
+        raise PlanError(
+            f"--backend sumo: SUMO is not installed here (no {', '.join(missing_sumo())} module);"
+            " install libsumo and sumolib, or use --backend graph"
+        )
     for name in strategies:
+        if name in SUMO_ONLY_STRATEGIES and backend != "sumo":
+            raise PlanError(
+                f"--strategies: {name} needs --backend sumo (it is SUMO's own rerouting), got"
+                f" --backend {backend}"
+            )
         check_strategy(name, allow_sumo=backend == "sumo")
     try:
         seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))
     except ValueError as err:
         raise PlanError(f"--seeds: {err}") from None
-    occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
+    own = occupancies is None and not spec.occupancy
+    if own:
+        occ = (realised_occupancy(scenario),)
+    else:
+        occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
     if solver is not None:
         check_solver(solver)
     workers = spec.workers if workers is None else workers
@@ -183,6 +219,7 @@ def plan_sweep(
         workers=workers,
         scheduler=scheduler or None,
         batch_size=batch_size,
+        own_occupancy=own,
     )
 
 

@@ -70,20 +70,94 @@ def line_key(fields: Sequence[str]) -> EpisodeKey:
     )
 
 
-def _parse_lines(text: str) -> list[list[str]]:
-    return list(csv.reader(io.StringIO(text)))
+def check_results(path: str | Path, data: bytes) -> list[list[str]]:
+    """Validate a sweep CSV's bytes; its rows' fields (without the header), or ResultsError.
+
+    The one check for both readers (``parksim plot``/summary and ``--resume``): UTF-8 text, the
+    sweep header on line 1, then one row per line, each with every column, numeric keys, and no
+    episode twice; no repeated header, no blank line. Messages name the file and the line.
+    """
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = data[: err.start].count(b"\n") + 1
+        raise ResultsError(f"{path}:{line}: not UTF-8 text ({err.reason})") from None
+    if not text:
+        raise ResultsError(f"{path}:1: empty file, not a parksim sweep CSV (no header line)")
+    lines = text.split("\n")
+    if lines[-1] == "":
+        lines.pop()  # the newline that ends the last line
+    if lines[0] + "\n" != HEADER:
+        raise ResultsError(
+            f"{path}:1: not a parksim sweep CSV of this version (its header differs from the"
+            " episode record's columns)"
+        )
+    rows: list[list[str]] = []
+    seen: dict[EpisodeKey, int] = {}
+    for number, line in enumerate(lines[1:], start=2):
+        where = f"{path}:{number}"
+        if not line.strip():
+            raise ResultsError(f"{where}: blank line (a sweep CSV has one row on every line)")
+        if line + "\n" == HEADER:
+            raise ResultsError(f"{where}: the header line again (two CSVs pasted together?)")
+        fields = next(csv.reader([line]))
+        if len(fields) != len(COLUMNS):
+            raise ResultsError(f"{where}: a row has {len(fields)} fields, expected {len(COLUMNS)}")
+        try:
+            key = line_key(fields)
+        except ValueError:
+            raise ResultsError(
+                f"{where}: seed {fields[_I['seed']]!r} and occupancy"
+                f" {fields[_I['occupancy']]!r} must be numbers"
+            ) from None
+        if not math.isfinite(key.occupancy):
+            raise ResultsError(f"{where}: occupancy {fields[_I['occupancy']]!r} is not finite")
+        if key in seen:
+            raise ResultsError(
+                f"{where}: episode {key.strategy}/occupancy {key.occupancy:g}/seed {key.seed}"
+                f" again (first on line {seen[key]})"
+            )
+        seen[key] = number
+        rows.append(fields)
+    return rows
 
 
 class ResultsFile:
     """An open sweep CSV: its existing rows' keys, and an append handle."""
 
-    def __init__(self, path: str | Path, scenario_hash: str, resume: bool, overwrite: bool = False):
+    def __init__(
+        self,
+        path: str | Path,
+        scenario_hash: str,
+        resume: bool,
+        overwrite: bool = False,
+        retry_errors: bool = False,
+    ):
         self.path = Path(path)
         self.scenario_hash = scenario_hash
+        self.retry_errors = retry_errors  # on resume: drop the error rows, to run them again
         self.keys: set[EpisodeKey] = set()
         self.dropped_partial = 0  # bytes of a trailing partial line dropped on resume
+        self.dropped_errors = 0  # error rows dropped on resume (retry_errors)
+        self._fd = -1
+        if self.path.is_dir():
+            raise ResultsError(
+                f"{self.path}: is a directory; --out names the CSV file to write, e.g."
+                f" {self.path / 'sweep.csv'}"
+            )
+        try:
+            self._open(resume, overwrite)
+        except OSError as err:  # under a regular file, not writable, no space, ...
+            raise ResultsError(
+                f"{self.path}: cannot write the results there ({err.strerror or err})"
+            ) from None
+
+    def _open(self, resume: bool, overwrite: bool) -> None:
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        # a file holding only the header (a sweep stopped before its first row) counts as empty
         exists = self.path.exists() and self.path.stat().st_size > 0
+        if exists and self.path.stat().st_size == len(HEADER):
+            exists = self.path.read_bytes() != HEADER.encode("utf-8")
         if exists and not resume and not overwrite:
             raise ResultsError(
                 f"{self.path}: already exists; add --resume to complete it, or --overwrite to"
@@ -99,27 +173,30 @@ class ResultsFile:
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND)
 
     def _load(self) -> None:
+        """Read the existing rows; nothing is written until the file is known to be ours.
+
+        Only a file whose first line is the sweep header may lose a trailing partial line, and
+        a file without one whole line is taken as ours only if it is a prefix of the header
+        (a sweep killed while writing it): anything else is refused, byte for byte unchanged.
+        """
         data = self.path.read_bytes()
-        if not data.endswith(b"\n"):
-            keep = data.rfind(b"\n") + 1
-            self.dropped_partial = len(data) - keep
-            with open(self.path, "r+b") as f:
-                f.truncate(keep)
-                f.flush()
-                os.fsync(f.fileno())
-            data = data[:keep]
-        text = data.decode("utf-8")
-        if not text:
-            with open(self.path, "w", encoding="utf-8", newline="") as f:
-                f.write(HEADER)
+        header = HEADER.encode("utf-8")
+        first_end = data.find(b"\n")
+        if first_end < 0:
+            if not header.startswith(data):
+                raise ResultsError(
+                    f"{self.path}:1: not a parksim sweep CSV (no header line); write to a new --out"
+                )
+            self._rewrite(header)
             return
-        rows = _parse_lines(text)
-        if tuple(rows[0]) != COLUMNS:
+        if data[: first_end + 1] != header:
             raise ResultsError(
-                f"{self.path}: not a parksim sweep CSV of this version (its header differs from"
-                " the episode record's columns); write to a new --out"
+                f"{self.path}:1: not a parksim sweep CSV of this version (its header differs"
+                " from the episode record's columns); write to a new --out"
             )
-        hashes = {r[_I["scenario_hash"]] for r in rows[1:]}
+        keep = data.rfind(b"\n") + 1
+        rows = check_results(self.path, data[:keep])
+        hashes = {r[_I["scenario_hash"]] for r in rows}
         other = hashes - {self.scenario_hash}
         if other:
             raise ResultsError(
@@ -127,12 +204,29 @@ class ResultsFile:
                 f" the scenario now hashes to {self.scenario_hash}: the scenario changed since;"
                 " refusing to mix the two (write to a new --out)"
             )
-        for fields in rows[1:]:
-            if len(fields) != len(COLUMNS):
-                raise ResultsError(
-                    f"{self.path}: a row has {len(fields)} fields, expected {len(COLUMNS)}"
-                )
+        if self.retry_errors and any(r[_I["outcome"]] == "error" for r in rows):
+            lines = data[:keep].splitlines(keepends=True)
+            kept = [
+                line for line, r in zip(lines[1:], rows, strict=True) if r[_I["outcome"]] != "error"
+            ]
+            self.dropped_errors = len(rows) - len(kept)
+            self.dropped_partial = len(data) - keep
+            rows = [r for r in rows if r[_I["outcome"]] != "error"]
+            _replace(self.path, lines[0] + b"".join(kept))
+        elif keep < len(data):
+            self.dropped_partial = len(data) - keep
+            with open(self.path, "r+b") as f:
+                f.truncate(keep)
+                f.flush()
+                os.fsync(f.fileno())
+        for fields in rows:
             self.keys.add(line_key(fields))
+
+    def _rewrite(self, data: bytes) -> None:
+        with open(self.path, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
 
     def append(self, rows: Iterable[dict]) -> int:
         """Write whole lines in one call, then flush to disk. Returns the rows written."""
@@ -161,6 +255,16 @@ class ResultsFile:
         self.close()
 
 
+def _replace(path: Path, data: bytes) -> None:
+    """Rewrite a file atomically: a kill leaves the old file or the new one, never a mix."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
 def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
     """Rewrite the CSV sorted by key (strategies in the given order first), atomically.
 
@@ -187,12 +291,7 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
         )
 
     body.sort(key=order)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8", newline="") as f:
-        f.write(header + "".join(body))
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    _replace(path, (header + "".join(body)).encode("utf-8"))
 
 
 def read_results(path: str | Path) -> pd.DataFrame:
@@ -200,8 +299,13 @@ def read_results(path: str | Path) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise ResultsError(f"{path}: no such results file")
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise ResultsError(f"{path}: cannot read it ({err.strerror or err})") from None
+    check_results(path, data)
     frame = pd.read_csv(
-        path,
+        io.BytesIO(data),
         dtype={c: str for c in STRING_COLUMNS},
         keep_default_na=False,
         na_values={c: [""] for c in COLUMNS if c not in STRING_COLUMNS},

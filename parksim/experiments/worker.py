@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from parksim import __version__
-from parksim.experiments.plan import EpisodeTask, key_solver
+from parksim.experiments.plan import EpisodeTask, key_solver, occupancy_key
 from parksim.occupancy import free_spot_count
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario, parse_scenario
@@ -41,6 +41,12 @@ class BatchJob:
     solver_override: str | None  # what run_episode is given
     tasks: tuple[EpisodeTask, ...]
     episode_fn: EpisodeFn | None = None  # None: parksim.episode.run_episode
+    own_occupancy: bool = False  # the scenario's own [occupancy], not task.occupancy
+
+
+def sized(scenario: Scenario, occupancy: float, own_occupancy: bool) -> Scenario:
+    """The scenario an episode runs: as declared, or with the swept occupied fraction."""
+    return scenario if own_occupancy else scenario.with_occupancy(occupancy)
 
 
 def scenario_from_bytes(content: bytes, source: str) -> Scenario:
@@ -59,21 +65,26 @@ def one_line(text: str) -> str:
 
 
 def error_result(
-    scenario: Scenario, backend: str, solver: str, task: EpisodeTask, message: str
+    scenario: Scenario,
+    backend: str,
+    solver: str,
+    task: EpisodeTask,
+    message: str,
+    own_occupancy: bool = False,
 ) -> EpisodeResult:
     """The row of an episode that did not reach an outcome."""
-    sized = scenario.with_occupancy(task.occupancy)
-    lot = sized.lot()
+    episode_scenario = sized(scenario, task.occupancy, own_occupancy)
+    lot = episode_scenario.lot()
     return EpisodeResult(
         scenario=scenario.name,
         backend=backend,
         strategy=task.strategy,
         seed=int(task.seed),
         n_spots=lot.n_spots,
-        free_at_entry=free_spot_count(lot, sized.occupancy),
+        free_at_entry=free_spot_count(lot, episode_scenario.occupancy),
         outcome="error",
         solver=key_solver(task.strategy, solver),
-        occupancy=float(task.occupancy),
+        occupancy=occupancy_key(task.occupancy),
         error=one_line(message),
         parksim_version=__version__,
         sumo_version=sumo_version() if backend == "sumo" else "",
@@ -83,7 +94,7 @@ def error_result(
 
 def keyed_row(result: EpisodeResult, job: BatchJob, task: EpisodeTask) -> dict:
     """The CSV row, with the sweep's key columns: the nominal occupancy, the key's solver."""
-    result.occupancy = float(task.occupancy)
+    result.occupancy = occupancy_key(task.occupancy)
     result.solver = key_solver(task.strategy, job.solver)
     if job.backend == "sumo" and not result.sumo_version:
         result.sumo_version = sumo_version()
@@ -98,7 +109,7 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
         from parksim.episode import run_episode as episode_fn
     try:
         result = episode_fn(
-            scenario.with_occupancy(task.occupancy),
+            sized(scenario, task.occupancy, job.own_occupancy),
             task.strategy,
             int(task.seed),
             job.backend,
@@ -113,9 +124,8 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
                 f"episode returned the row of {result.strategy}/{result.seed}/{result.backend}"
             )
     except Exception as err:  # the episode's fault, not the sweep's: record it and go on
-        result = error_result(
-            scenario, job.backend, job.solver, task, f"{type(err).__name__}: {err}"
-        )
+        message = f"{type(err).__name__}: {err}"
+        result = error_result(scenario, job.backend, job.solver, task, message, job.own_occupancy)
     return keyed_row(result, job, task)
 
 
@@ -164,6 +174,8 @@ def warm_up(scenario_content: bytes, source: str, occupancies: Sequence[float]) 
     scenario = scenario_from_bytes(scenario_content, source)
     for occ in occupancies:
         scenario.with_occupancy(occ).context()
+    if not occupancies:  # the scenario's own occupancy
+        scenario.context()
 
 
 def init_worker(

@@ -5,10 +5,11 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
-from sweep_support import lines_of, rows_of
+from sweep_support import lines_of, rows_of, sorted_rows_of
 
 from parksim.cli import main
 from parksim.experiments import plan_sweep, run_sweep
@@ -103,7 +104,7 @@ def test_same_rows_on_a_dask_local_cluster(small_scenario, tmp_path):
         plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
         report = run_sweep(plan, dask)
     assert report.ran == report.planned and report.errors == 0
-    assert rows_of(local) == rows_of(dask)
+    assert sorted_rows_of(local) == sorted_rows_of(dask)
 
 
 def test_cli_sweep_writes_csv_summary_and_plots(small_scenario, tmp_path, capsys):
@@ -160,3 +161,110 @@ def test_cli_runs_as_a_module(small_scenario, tmp_path):
     )
     assert done.returncode == 0, done.stderr
     assert len(lines_of(out)) == 1 + 2 * 2
+
+
+def test_a_scheduler_that_does_not_answer_exits_2_quickly_and_leaves_no_file(
+    small_scenario, tmp_path
+):
+    pytest.importorskip("distributed")
+    out = tmp_path / "dask.csv"
+    start = time.monotonic()
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "parksim.cli",
+            "sweep",
+            str(small_scenario),
+            "--scheduler",
+            "tcp://127.0.0.1:1",
+            "--no-plot",
+            "--out",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert time.monotonic() - start < 15
+    assert done.returncode == 2, done.stderr
+    last = done.stderr.strip().splitlines()[-1]
+    assert (
+        last.startswith("parksim: error: --scheduler tcp://127.0.0.1:1:")
+        and "Traceback" not in done.stderr
+    )
+    assert not out.exists()
+
+
+def test_a_cluster_without_workers_fails_clearly(small_scenario, tmp_path, monkeypatch):
+    distributed = pytest.importorskip("distributed")
+    from parksim.experiments import execute
+    from parksim.experiments.execute import ClusterUnavailable
+
+    monkeypatch.setattr(execute, "DASK_WORKER_WAIT_S", 0.5)
+    out = tmp_path / "dask.csv"
+    with distributed.LocalCluster(
+        n_workers=0, host="127.0.0.1", dashboard_address=None, silence_logs=40
+    ) as cluster:
+        plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
+        with pytest.raises(ClusterUnavailable, match="no Dask worker joined"):
+            run_sweep(plan, out)
+    assert not out.exists()
+
+
+def test_a_header_only_csv_counts_as_empty(small_scenario, tmp_path):
+    from parksim.experiments.store import HEADER
+
+    out = tmp_path / "sweep.csv"
+    out.write_text(HEADER)
+    plan = plan_sweep(small_scenario, strategies="prudent", seeds="2", occupancies=[0.8])
+    assert run_sweep(plan, out).ran == 2
+
+
+def test_a_sweep_without_occupancy_runs_the_scenarios_own(small_scenario, tmp_path):
+    text = small_scenario.read_text()
+    text = text.replace("free_fraction = 0.2", "free_count = 5").replace(
+        "occupancy = [0.5, 0.8, 0.95]\n", ""
+    )
+    small_scenario.write_text(text)
+    plan = plan_sweep(small_scenario, strategies="prudent,oracle", seeds="3")
+    assert plan.own_occupancy and plan.occupancies == (round(1 - 5 / 56, 9),)
+    out = tmp_path / "own.csv"
+    run_sweep(plan, out)
+    frame = read_results(out)
+    assert (frame["free_at_entry"] == 5).all() and len(frame) == 6
+    assert set(frame["occupancy"]) == {round(1 - 5 / 56, 9)}
+    assert run_sweep(plan, out, resume=True).ran == 0  # keyed deterministically
+    explicit = plan_sweep(small_scenario, strategies="prudent", seeds="3", occupancies="0.5")
+    assert not explicit.own_occupancy
+    run_sweep(explicit, tmp_path / "half.csv")
+    assert (read_results(tmp_path / "half.csv")["free_at_entry"] == 28).all()
+
+
+def test_paper_ivc_sweeps_its_own_42_free_spots():
+    plan = plan_sweep(ROOT / "scenarios" / "paper_ivc.toml")
+    assert plan.own_occupancy and plan.occupancies == (round(1 - 42 / 180, 9),)
+
+
+def test_occupancies_with_the_same_key_run_once(small_scenario, tmp_path):
+    plan = plan_sweep(
+        small_scenario, strategies="prudent", seeds="2", occupancies="0.8,0.8000000001,0.80"
+    )
+    assert plan.occupancies == (0.8,) and len(plan.tasks()) == 2
+    out = tmp_path / "dup.csv"
+    run_sweep(plan, out)
+    assert list(read_results(out)["occupancy"]) == [0.8, 0.8]
+    odd = plan_sweep(small_scenario, strategies="prudent", seeds="1", occupancies="0.12345678912")
+    run_sweep(odd, tmp_path / "odd.csv")
+    assert lines_of(tmp_path / "odd.csv")[1].count(",0.123456789,") == 1
+
+
+def test_the_episode_and_the_sweep_share_the_solver_strategies():
+    import parksim.episode
+    from parksim.experiments import plan
+    from parksim.planners import SOLVER_STRATEGIES
+
+    assert plan.GAME_STRATEGIES is SOLVER_STRATEGIES
+    assert parksim.episode.SOLVER_STRATEGIES is SOLVER_STRATEGIES
+    assert plan.key_solver("expected", "exact") == ""
