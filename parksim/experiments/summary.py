@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from statistics import NormalDist
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 from parksim.experiments.store import read_results
 
@@ -26,59 +26,9 @@ GROUP = ["backend", "strategy", "solver", "occupancy"]
 LEVEL = 0.95
 
 
-# t(0.975, df) for df = 1..30, to 6 decimals (standard tables).
-_T975 = (
-    12.706205,
-    4.302653,
-    3.182446,
-    2.776445,
-    2.570582,
-    2.446912,
-    2.364624,
-    2.306004,
-    2.262157,
-    2.228139,
-    2.200985,
-    2.178813,
-    2.160369,
-    2.144787,
-    2.131450,
-    2.119905,
-    2.109816,
-    2.100922,
-    2.093024,
-    2.085963,
-    2.079614,
-    2.073873,
-    2.068658,
-    2.063899,
-    2.059539,
-    2.055529,
-    2.051831,
-    2.048407,
-    2.045230,
-    2.042272,
-)
-
-
 def t_quantile(p: float, df: int) -> float:
-    """Quantile of Student's t. The 0.975 quantile up to 30 degrees of freedom comes from the
-    table; otherwise the Cornish-Fisher expansion about the normal quantile (Abramowitz & Stegun
-    26.7.5), whose error is below 1e-7 from 30 degrees of freedom on."""
-    if df < 1:
-        return math.nan
-    if df <= len(_T975) and math.isclose(p, 0.975):
-        return _T975[df - 1]
-    if df == 1:
-        return math.tan(math.pi * (p - 0.5))
-    if df == 2:
-        return (2 * p - 1) / math.sqrt(2 * p * (1 - p))
-    z = NormalDist().inv_cdf(p)
-    g1 = (z**3 + z) / 4
-    g2 = (5 * z**5 + 16 * z**3 + 3 * z) / 96
-    g3 = (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / 384
-    g4 = (79 * z**9 + 776 * z**7 + 1482 * z**5 - 1920 * z**3 - 945 * z) / 92160
-    return z + g1 / df + g2 / df**2 + g3 / df**3 + g4 / df**4
+    """Quantile of Student's t (scipy), NaN below one degree of freedom."""
+    return float(stats.t.ppf(p, df)) if df >= 1 else math.nan
 
 
 def t_interval(values) -> tuple[float, float, float, int]:
@@ -96,14 +46,11 @@ def t_interval(values) -> tuple[float, float, float, int]:
 
 
 def wilson_interval(successes: int, n: int) -> tuple[float, float, float]:
-    """(share, low, high): the Wilson score interval of a binomial share."""
+    """(share, low, high): the Wilson score interval of a binomial share (scipy)."""
     if n == 0:
         return math.nan, math.nan, math.nan
-    z = NormalDist().inv_cdf(0.5 + LEVEL / 2)
-    share = successes / n
-    centre = (share + z * z / (2 * n)) / (1 + z * z / n)
-    half = z / (1 + z * z / n) * math.sqrt(share * (1 - share) / n + z * z / (4 * n * n))
-    return share, max(0.0, centre - half), min(1.0, centre + half)
+    ci = stats.binomtest(int(successes), int(n)).proportion_ci(LEVEL, method="wilson")
+    return successes / n, float(ci.low), float(ci.high)
 
 
 def summarise(frame: pd.DataFrame) -> pd.DataFrame:

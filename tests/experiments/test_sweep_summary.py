@@ -11,10 +11,12 @@ import pytest
 from parksim.experiments.summary import summarise, t_interval, t_quantile, wilson_interval
 
 
-@pytest.mark.parametrize("df", [1, 2, 3, 5, 10, 29, 30, 31, 50, 200])
-def test_t_quantile_matches_the_t_distribution(df):
-    stats = pytest.importorskip("scipy.stats")
-    assert t_quantile(0.975, df) == pytest.approx(stats.t.ppf(0.975, df), abs=1e-5)
+@pytest.mark.parametrize(
+    ("df", "table"), [(1, 12.706205), (3, 3.182446), (10, 2.228139), (30, 2.042272)]
+)
+def test_t_quantile_is_the_tables(df, table):
+    assert t_quantile(0.975, df) == pytest.approx(table, abs=1e-6)
+    assert math.isnan(t_quantile(0.975, 0))
 
 
 def test_t_interval_of_known_values():
