@@ -48,3 +48,17 @@ def sorted_rows_of(path: Path) -> list[tuple]:
     """A sweep CSV as a sorted list of rows (duplicates count), without the timing columns."""
     frame = read_results(path)[list(DETERMINISTIC_COLUMNS)]
     return sorted(frame.astype(str).itertuples(index=False, name=None))
+
+
+def local_cluster(n_workers: int = 2, silence_logs: int = 40):
+    """A Dask LocalCluster over loopback: worker processes with one thread each."""
+    import distributed
+
+    return distributed.LocalCluster(
+        n_workers=n_workers,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        silence_logs=silence_logs,
+    )

@@ -20,7 +20,7 @@ from sweep_faulty import (
     raise_on_one_episode,
     slow_episode,
 )
-from sweep_support import lines_of, rows_of
+from sweep_support import lines_of, local_cluster, rows_of
 
 from parksim.experiments import plan_sweep, run_sweep
 from parksim.experiments.execute import WORKER_DIED
@@ -181,19 +181,12 @@ def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path,
 
 def test_a_dask_worker_that_dies_mid_episode_is_an_error_row(small_scenario, tmp_path):
     dask = pytest.importorskip("dask")
-    distributed = pytest.importorskip("distributed")
+    pytest.importorskip("distributed")
     plan_args = dict(strategies=STRATEGIES, seeds="0..3", occupancies=[0.8], batch_size=4)
     out, clean = tmp_path / "dask.csv", tmp_path / "clean.csv"
     # give up on a task at its first worker death, or the test waits for three restarts
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-        with distributed.LocalCluster(
-            n_workers=2,
-            threads_per_worker=1,
-            processes=True,
-            host="127.0.0.1",
-            dashboard_address=None,
-            silence_logs=50,
-        ) as cluster:
+        with local_cluster(silence_logs=50) as cluster:
             plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address, **plan_args)
             report = run_sweep(plan, out, episode_fn=exit_on_one_episode)
     frame = read_results(out)
@@ -265,21 +258,14 @@ def test_retry_errors_runs_the_error_rows_again(small_scenario, tmp_path, capsys
 
 
 def test_a_dask_task_that_fails_outside_an_episode_stops_the_sweep(small_scenario, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    pytest.importorskip("distributed")
     from sweep_faulty import unpicklable_row_in_one_episode
 
     from parksim.experiments.execute import SweepAborted
 
     plan = plan_sweep(small_scenario, strategies="prudent,meek", seeds="4", occupancies=[0.8])
     out = tmp_path / "dask.csv"
-    with distributed.LocalCluster(
-        n_workers=1,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=None,
-        silence_logs=40,
-    ) as cluster:
+    with local_cluster(n_workers=1) as cluster:
         plan = replace(plan, scheduler=cluster.scheduler_address, batch_size=1)
         with pytest.raises(SweepAborted, match="Dask"):
             run_sweep(plan, out, episode_fn=unpicklable_row_in_one_episode)

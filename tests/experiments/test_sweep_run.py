@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 import pytest
-from sweep_support import lines_of, rows_of, sorted_rows_of
+from sweep_support import lines_of, local_cluster, rows_of, sorted_rows_of
 
 from parksim.cli import main
 from parksim.experiments import plan_sweep, run_sweep
@@ -89,17 +89,10 @@ def test_same_rows_with_one_and_two_workers(small_scenario, tmp_path):
 
 
 def test_same_rows_on_a_dask_local_cluster(small_scenario, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    pytest.importorskip("distributed")
     local = tmp_path / "local.csv"
     run_sweep(plan_sweep(small_scenario, workers=2), local)
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=None,
-        silence_logs=40,
-    ) as cluster:
+    with local_cluster(silence_logs=40) as cluster:
         dask = tmp_path / "dask.csv"
         plan = plan_sweep(small_scenario, scheduler=cluster.scheduler_address)
         report = run_sweep(plan, dask)
