@@ -1,6 +1,7 @@
-"""The paper's game planners: secure (eq. 5) and guarded (eq. 6), re-solved every cycle.
+"""The paper's game planners, secure (eq. 5) and guarded (eq. 6), re-solved every cycle; and
+expected, guarded with the lot's average reply in place of its worst (beyond the paper).
 
-Both compare the value of each direction with ``P``, the cost of parking here (``inf`` when the
+All compare the value of each direction with ``P``, the cost of parking here (``inf`` when the
 current node has no free spot):
 
 * **guarded** takes the direction with the least ``Jbar(g)``; it parks when ``P`` is not above it.
