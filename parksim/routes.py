@@ -265,13 +265,18 @@ def _start(geo: AisleGeometry, prev: str | None, here: str, base: float):
     return ahead, [(cost, cur, p, ("start", walk, None), frozenset({node.row}))]
 
 
-def _reach_fast(geo, prev, here, blocked, base) -> Reach:
-    """Search over (node, previous node) states, flagging walks that re-enter an aisle."""
+def _search(geo, prev, here, blocked, base, track_aisles: bool) -> Reach:
+    """Least-cost labels over the connector states, each aisle one jump.
 
+    ``track_aisles=False``: states are (node, previous node); a relaxation that re-enters an
+    aisle of its own walk is kept but its entry is flagged invalid (see ``reach``).
+    ``track_aisles=True``: the walk's used aisles are part of the state and re-entry is
+    refused, which is exact always (exponential in the worst case).
+    """
     ahead, seeds = _start(geo, prev, here, base)
     entry: dict[tuple[int, str], tuple[float, object]] = {}
     invalid: set[tuple[int, str]] = set()  # entries whose cheapest walk re-enters an aisle
-    best: dict[State, float] = {}
+    best: dict[tuple, float] = {}
     heap: list = []
     counter = 0
     for cost, cur, p, chain, used in seeds:
@@ -279,13 +284,14 @@ def _reach_fast(geo, prev, here, blocked, base) -> Reach:
         counter += 1
     while heap:
         cost, _, cur, p, chain, used, valid = heapq.heappop(heap)
-        if best.get((cur, p), INF) <= cost:
+        key = (cur, p, used) if track_aisles else (cur, p)
+        if best.get(key, INF) <= cost:
             continue
-        best[(cur, p)] = cost
+        best[key] = cost
         for move in geo.moves(cur, p):
             if move[0] == "aisle":
                 _, row, side, exit_node, last, through = move
-                if row in blocked:
+                if row in blocked or (track_aisles and row in used):
                     continue
                 ok = valid and row not in used
                 if cost < entry.get((row, side), (INF, None))[0]:
@@ -300,45 +306,17 @@ def _reach_fast(geo, prev, here, blocked, base) -> Reach:
                 )
             else:
                 _, nxt, step = move
-                heapq.heappush(
-                    heap, (cost + step, counter, nxt, cur, ("move", (cur, nxt), chain), used, valid)
-                )
+                link = ("move", (cur, nxt), chain)
+                heapq.heappush(heap, (cost + step, counter, nxt, cur, link, used, valid))
             counter += 1
-    result = Reach(geo, (here, prev), base, entry, ahead)
-    result.invalid = invalid
-    return result
+    return Reach(geo, (here, prev), base, entry, ahead, track_aisles, invalid)
+
+
+def _reach_fast(geo, prev, here, blocked, base) -> Reach:
+    """The search over (node, previous node) states, flagging walks that re-enter an aisle."""
+    return _search(geo, prev, here, blocked, base, track_aisles=False)
 
 
 def _reach_tracking_aisles(geo, prev, here, blocked, base) -> Reach:
-    """Exact search with the used aisles in the state (exponential in the worst case)."""
-
-    ahead, seeds = _start(geo, prev, here, base)
-    entry: dict[tuple[int, str], tuple[float, object]] = {}
-    best: dict[tuple, float] = {}
-    heap: list = []
-    counter = 0
-    for cost, cur, p, chain, used in seeds:
-        heapq.heappush(heap, (cost, counter, cur, p, chain, used))
-        counter += 1
-    while heap:
-        cost, _, cur, p, chain, used = heapq.heappop(heap)
-        key = (cur, p, used)
-        if best.get(key, INF) <= cost:
-            continue
-        best[key] = cost
-        for move in geo.moves(cur, p):
-            if move[0] == "aisle":
-                _, row, side, exit_node, last, through = move
-                if row in blocked or row in used:
-                    continue
-                if cost < entry.get((row, side), (INF, None))[0]:
-                    entry[(row, side)] = (cost, chain)
-                link = ("aisle", (row, side), chain)
-                heapq.heappush(heap, (cost + through, counter, exit_node, last, link, used | {row}))
-            else:
-                _, nxt, step = move
-                heapq.heappush(
-                    heap, (cost + step, counter, nxt, cur, ("move", (cur, nxt), chain), used)
-                )
-            counter += 1
-    return Reach(geo, (here, prev), base, entry, ahead, exact_fallback=True)
+    """The exact search with the used aisles in the state."""
+    return _search(geo, prev, here, blocked, base, track_aisles=True)
