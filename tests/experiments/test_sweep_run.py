@@ -19,6 +19,17 @@ from parksim.record import COLUMNS, OUTCOMES
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def _sweep_in_a_subprocess(scenario, *args: str) -> subprocess.CompletedProcess:
+    """``python -m parksim.cli sweep SCENARIO ARGS`` from the project root, output captured."""
+    return subprocess.run(
+        [sys.executable, "-m", "parksim.cli", "sweep", str(scenario), *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+
+
 def test_one_row_per_episode_with_sane_values(small_scenario, tmp_path):
     plan = plan_sweep(small_scenario)
     out = tmp_path / "sweep.csv"
@@ -130,28 +141,10 @@ def test_cli_sweep_writes_csv_summary_and_plots(small_scenario, tmp_path, capsys
 
 def test_cli_runs_as_a_module(small_scenario, tmp_path):
     out = tmp_path / "m.csv"
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "parksim.cli",
-            "sweep",
-            str(small_scenario),
-            "--strategies",
-            "prudent,oracle",
-            "--seeds",
-            "2",
-            "--occupancy",
-            "0.8",
-            "--out",
-            str(out),
-            "--no-plot",
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
+    done = _sweep_in_a_subprocess(
+        small_scenario, "--strategies", "prudent,oracle", "--seeds", "2", "--occupancy", "0.8",
+        "--out", str(out), "--no-plot",
+    )  # fmt: skip
     assert done.returncode == 0, done.stderr
     assert len(lines_of(out)) == 1 + 2 * 2
 
@@ -162,23 +155,8 @@ def test_a_scheduler_that_does_not_answer_exits_2_quickly_and_leaves_no_file(
     pytest.importorskip("distributed")
     out = tmp_path / "dask.csv"
     start = time.monotonic()
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "parksim.cli",
-            "sweep",
-            str(small_scenario),
-            "--scheduler",
-            "tcp://127.0.0.1:1",
-            "--no-plot",
-            "--out",
-            str(out),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=60,
+    done = _sweep_in_a_subprocess(
+        small_scenario, "--scheduler", "tcp://127.0.0.1:1", "--no-plot", "--out", str(out)
     )
     assert time.monotonic() - start < 15
     assert done.returncode == 2, done.stderr

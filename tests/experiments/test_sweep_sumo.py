@@ -14,16 +14,21 @@ from parksim.experiments.store import read_results  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.mark.sumo
-def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
-    plan = plan_sweep(
+def _iva_sumo_plan(strategies: str, seeds: str, workers: int = 2):
+    """A small SUMO sweep of the paper's IV-A lot at 80 % occupied."""
+    return plan_sweep(
         ROOT / "scenarios" / "paper_iva.toml",
-        strategies="prudent,guarded",
-        seeds="2",
+        strategies=strategies,
+        seeds=seeds,
         occupancies=[0.8],
         backend="sumo",
-        workers=2,
+        workers=workers,
     )
+
+
+@pytest.mark.sumo
+def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
+    plan = _iva_sumo_plan("prudent,guarded", "2", 2)
     out = tmp_path / "sumo.csv"
     report = run_sweep(plan, out)
     frame = read_results(out)
@@ -38,14 +43,7 @@ def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
 def test_a_worker_whose_sumo_is_killed_mid_episode_is_an_error_row(tmp_path):
     from tests.experiments.sweep_faulty import CRASH_SEED, CRASH_STRATEGY, kill_sumo_in_one_episode
 
-    plan = plan_sweep(
-        ROOT / "scenarios" / "paper_iva.toml",
-        strategies=f"prudent,{CRASH_STRATEGY}",
-        seeds="4",
-        occupancies=[0.8],
-        backend="sumo",
-        workers=2,
-    )
+    plan = _iva_sumo_plan(f"prudent,{CRASH_STRATEGY}", "4", 2)
     out = tmp_path / "sumo.csv"
     report = run_sweep(plan, out, episode_fn=kill_sumo_in_one_episode)
     frame = read_results(out)
@@ -63,14 +61,7 @@ def test_a_sumo_sweep_gives_the_same_rows_with_one_and_two_workers(tmp_path):
 
     rows = []
     for workers in (1, 2):
-        plan = plan_sweep(
-            ROOT / "scenarios" / "paper_iva.toml",
-            strategies="prudent,guarded",
-            seeds="2",
-            occupancies=[0.8],
-            backend="sumo",
-            workers=workers,
-        )
+        plan = _iva_sumo_plan("prudent,guarded", "2", workers)
         out = tmp_path / f"sumo{workers}.csv"
         assert run_sweep(plan, out).errors == 0
         rows.append(sorted_rows_of(out))
