@@ -135,7 +135,7 @@ def knowledge_from_state(lot: Lot, state: Mapping[str, Any], source: str = "<sta
             "counter",
             f"expected at least {seen_free} (the free spots sensed on the path), got {counter}",
         )
-    room = seen_free + sum(lot.capacity(n) for n in knowledge.unvisited_spot_nodes(lot))
+    room = seen_free + knowledge.unvisited_capacity(lot)
     if counter > room:
         raise _fail(
             source,

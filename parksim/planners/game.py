@@ -32,6 +32,7 @@ from parksim.planners.worst_case import (
     exact_guarded,
     expected_guarded,
     group_min,
+    unvisited_index,
 )
 
 SOLVERS = ("exact", "enumerate", "sampled")
@@ -59,7 +60,7 @@ def _enumerated_values(
     """
     lot, costs, geo, settings = ctx.lot, ctx.costs, ctx.geo, ctx.settings
     nodes = knowledge.unvisited_spot_nodes(lot)
-    idx = np.array([geo.index[n] for n in nodes], dtype=np.int64)
+    idx = unvisited_index(ctx, knowledge)
     capacity = geo.capacity[idx]
     n_available = knowledge.n_available(lot)
     if rng is None:

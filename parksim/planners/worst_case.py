@@ -43,30 +43,35 @@ def fill_values(costs: np.ndarray, capacity: np.ndarray, n_available: int) -> np
     return np.take_along_axis(costs, order, axis=1)[np.arange(costs.shape[0]), last]
 
 
-def _unvisited(ctx: PlanContext, knowledge: Knowledge) -> np.ndarray:
+def unvisited_index(ctx: PlanContext, knowledge: Knowledge) -> np.ndarray:
+    """Positions in the lot's spot-node arrays of the nodes not yet visited in this lap."""
     geo = ctx.geo
     return np.array([geo.index[n] for n in knowledge.unvisited_spot_nodes(ctx.lot)], dtype=np.int64)
 
 
-def direction_costs(ctx: PlanContext, knowledge: Knowledge, move: str) -> np.ndarray:
-    """``c*_g`` over the unvisited spot nodes: the least cost of parking at each one over the
-    traversals that start with ``move`` (``w_r`` x the cheapest admissible walk + ``w_t J_t``)."""
+def direction_costs(
+    ctx: PlanContext, knowledge: Knowledge, move: str, idx: np.ndarray
+) -> np.ndarray:
+    """``c*_g`` over the unvisited spot nodes ``idx``: the least cost of parking at each one
+    over the traversals that start with ``move`` (``w_r`` x cheapest admissible walk + ``w_t J_t``).
+    """
     lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
     row = lot.aisle_of(move)
     blocked = knowledge.blocked_aisles(lot)
     if row is not None:
         blocked |= {row}
-    idx = _unvisited(ctx, knowledge)
     run = reach(geo, knowledge.here, move, blocked, base=costs.edge[(knowledge.here, move)])
     return costs.w_running * run.costs()[idx] + costs.w_terminal * geo.terminal[idx]
 
 
 def exact_guarded(ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]) -> dict[str, float]:
     """``Jbar(g)`` for each direction ``g`` by the closed form (SPEC section 5)."""
-    capacity = ctx.geo.capacity[_unvisited(ctx, knowledge)]
-    n_available = knowledge.n_available(ctx.lot)
+    idx = unvisited_index(ctx, knowledge)
+    capacity, n_available = ctx.geo.capacity[idx], knowledge.n_available(ctx.lot)
     return {
-        move: float(fill_values(direction_costs(ctx, knowledge, move), capacity, n_available)[0])
+        move: float(
+            fill_values(direction_costs(ctx, knowledge, move, idx), capacity, n_available)[0]
+        )
         for move in moves
     }
 
@@ -78,7 +83,7 @@ def action_values(
     from parksim.planners.actions import order_costs
 
     geo, costs = ctx.geo, ctx.costs
-    idx = _unvisited(ctx, knowledge)
+    idx = unvisited_index(ctx, knowledge)
     run = order_costs(geo, knowledge, orders)[:, idx]
     total = costs.w_running * run + costs.w_terminal * geo.terminal[idx][None, :]
     return fill_values(total, geo.capacity[idx], knowledge.n_available(ctx.lot))
@@ -141,9 +146,9 @@ def expected_guarded(
     ctx: PlanContext, knowledge: Knowledge, moves: Sequence[str]
 ) -> dict[str, float]:
     """Per direction, the expected best cost over the group's reach under uniform occupancy."""
-    capacity = ctx.geo.capacity[_unvisited(ctx, knowledge)]
-    n_available = knowledge.n_available(ctx.lot)
+    idx = unvisited_index(ctx, knowledge)
+    capacity, n_available = ctx.geo.capacity[idx], knowledge.n_available(ctx.lot)
     return {
-        move: expected_fill(direction_costs(ctx, knowledge, move), capacity, n_available)
+        move: expected_fill(direction_costs(ctx, knowledge, move, idx), capacity, n_available)
         for move in moves
     }
