@@ -14,23 +14,18 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from parksim import __version__
+from parksim.errors import InputError
 
 EXIT_BAD_INPUT = 2
 
 
-class BadInput(ValueError):
+class BadInput(InputError):
     """Raised by a command for input it cannot use."""
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
-    from parksim.planners import UnknownStrategy
-    from parksim.planners.actions import ActionSpaceTooLarge
-    from parksim.scenario import ScenarioError
-    from parksim.state import StateError
-
-    # ActionSpaceTooLarge: the enumerate solver refused a state too large to list (the input
-    # asks for the impossible; the message names the solvers that can answer it).
-    return (BadInput, ScenarioError, StateError, UnknownStrategy, ActionSpaceTooLarge)
+    """Every input error derives from one class; the command line catches that one."""
+    return (InputError,)
 
 
 # --- run ---------------------------------------------------------------------------------
@@ -61,15 +56,10 @@ def _summary(record) -> str:
 
 
 def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
-    from parksim.planners import STRATEGIES, SUMO_ONLY_STRATEGIES
+    from parksim.planners import strategy
 
-    allowed = STRATEGIES + (SUMO_ONLY_STRATEGIES if args.backend == "sumo" else ())
-    name = args.strategy or scenario.strategy
-    if name in allowed:
-        return
     where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
-    why = " (it runs on --backend sumo only)" if name in SUMO_ONLY_STRATEGIES else ""
-    raise BadInput(f"{where}: expected one of {', '.join(allowed)}, got {name!r}{why}")
+    strategy(args.strategy or scenario.strategy, args.backend, where)
 
 
 def _tracer(args: argparse.Namespace, scenario):
@@ -150,11 +140,11 @@ def cmd_keys(args: argparse.Namespace) -> int:
 
 
 def _add_core(sub: argparse._SubParsersAction) -> None:
-    from parksim.planners import SOLVERS, STRATEGIES
+    from parksim.planners import SOLVERS, strategy_names
 
     run = sub.add_parser("run", help="run one episode and print a summary")
     run.add_argument("scenario", help="scenario file (.toml)")
-    run.add_argument("--strategy", help=f"one of {', '.join(STRATEGIES)}, sumo-reroute")
+    run.add_argument("--strategy", help=f"one of {', '.join(strategy_names())}")
     run.add_argument(
         "--solver", help=f"game solver: {', '.join(SOLVERS)} (default: the scenario's)"
     )

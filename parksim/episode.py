@@ -17,13 +17,8 @@ from parksim import __version__
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE
 from parksim.occupancy import PLANNER_STREAM, draw_free_spots, free_per_node, stream
-from parksim.planners import (
-    SOLVER_STRATEGIES,
-    Decision,
-    Planner,
-    check_strategy,
-    make_planner,
-)
+from parksim.planners import Decision, Planner, make_planner, row_solver
+from parksim.planners import strategy as strategy_spec
 from parksim.planners.oracle import OraclePlanner
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario
@@ -46,12 +41,12 @@ def run_episode(
     """Run one episode on the chosen backend."""
     strategy = strategy or scenario.strategy
     if backend == "graph":
-        check_strategy(strategy)
+        strategy_spec(strategy, "graph")
         return run_graph_episode(scenario, strategy, seed, solver, options.get("on_decision"))
     if backend == "sumo":
         from parksim.sumo.episode import run_sumo_episode
 
-        check_strategy(strategy, allow_sumo=True)
+        strategy_spec(strategy, "sumo")
         return run_sumo_episode(scenario, strategy, seed, solver, **options)
     raise ValueError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
 
@@ -78,7 +73,7 @@ def base_record(scenario: Scenario, strategy: str, seed: int, backend: str, solv
         scenario=scenario.name,
         backend=backend,
         strategy=strategy,
-        solver=solver if strategy in SOLVER_STRATEGIES else "",
+        solver=row_solver(strategy, solver),
         seed=seed,
         n_spots=lot.n_spots,
         parksim_version=__version__,

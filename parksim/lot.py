@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Literal
 
+from parksim.errors import InputError
+
 ENTRANCE = "entrance"
 CORNERS = ("bottom-right", "bottom-left", "top-right", "top-left")
 SIDES = ("u", "d")  # "u": the spot faces row r-1 (towards row 1), "d": faces row r+1
@@ -23,7 +25,7 @@ SIDES = ("u", "d")  # "u": the spot faces row r-1 (towards row 1), "d": faces ro
 NodeKind = Literal["spot", "connector", "entrance"]
 
 
-class LayoutError(ValueError):
+class LayoutError(InputError):
     """A layout that cannot be built into a lot (the message names the problem)."""
 
 

@@ -18,8 +18,9 @@ from pathlib import Path
 from typing import Any
 
 from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostModel, CostSettings, build_costs
+from parksim.errors import InputError
 from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, node_id
-from parksim.planners import SOLVERS, STRATEGIES, PlannerSettings
+from parksim.planners import SOLVERS, PlannerSettings, strategy_names
 from parksim.planners.base import PlanContext
 
 # Bounds that keep a lot buildable in well under a second (100 x 1000 nodes takes about 0.6 s).
@@ -27,7 +28,7 @@ MAX_ROWS = 100
 MAX_COLUMNS = 1000
 
 
-class ScenarioError(ValueError):
+class ScenarioError(InputError):
     """A scenario (or decision state) that cannot be used; the message says why and where."""
 
 
@@ -145,9 +146,7 @@ SCHEMA: dict[str, dict[str, Key]] = {
         ),
     },
     "planner": {
-        "strategy": Key(
-            "str", "guarded", "Default strategy.", choices=STRATEGIES + ("sumo-reroute",)
-        ),
+        "strategy": Key("str", "guarded", "Default strategy.", choices=strategy_names()),
         "solver": Key("str", "exact", "Game solver.", choices=SOLVERS),
         "sample_actions": Key("int", 1000, "sampled: cap on |A_v|.", minimum=1),
         "sample_arrangements": Key("int", 1000, "sampled: cap on |A_p|.", minimum=1),
@@ -648,7 +647,7 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
     planner_raw = _section(source, data, "planner")
     strategy = planner_raw.pop("strategy")
     sweep_raw = _section(source, data, "sweep")
-    known_strategies = STRATEGIES + ("sumo-reroute",)
+    known_strategies = strategy_names()
     for s in sweep_raw["strategies"]:
         if s not in known_strategies:
             expected = f"strategies from {', '.join(known_strategies)}"

@@ -8,10 +8,11 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from parksim.errors import InputError
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE, Lot
 from parksim.occupancy import PLANNER_STREAM, stream
-from parksim.planners import SOLVERS, STRATEGIES, make_planner
+from parksim.planners import SOLVERS, make_planner, strategies
 from parksim.planners.actions import ActionSpaceTooLarge
 from parksim.planners.base import directions
 from parksim.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
@@ -30,7 +31,7 @@ STATE_KEYS = {
 }
 
 
-class StateError(ValueError):
+class StateError(InputError):
     """A decision state that cannot be used; the message names the key and the problem."""
 
 
@@ -213,13 +214,15 @@ def decide_from_json(text: str, source: str = "<state>") -> dict:
         )
     scenario = _scenario(state, source)
     strategy = state.get("strategy", scenario.strategy)
-    if not isinstance(strategy, str) or strategy == "oracle" or strategy not in STRATEGIES:
-        choices = ", ".join(s for s in STRATEGIES if s != "oracle")
-        why = " (the oracle needs the true occupancy, which a state does not hold)"
+    decidable = {s.name: s for s in strategies("graph") if not s.needs_truth}
+    if not isinstance(strategy, str) or strategy not in decidable:
+        choices = ", ".join(decidable)
+        seeing = {s.name for s in strategies() if s.needs_truth}
+        why = " (it needs the true occupancy, which a state does not hold)"
         raise _fail(
             source,
             "strategy",
-            f"expected one of {choices}{why if strategy == 'oracle' else ''}, got {strategy!r}",
+            f"expected one of {choices}{why if strategy in seeing else ''}, got {strategy!r}",
         )
     solver = state.get("solver", scenario.planner.solver)
     if not isinstance(solver, str) or solver not in SOLVERS:

@@ -15,13 +15,13 @@ import pytest
 
 from parksim.episode import run_graph_episode
 from parksim.lot import CORNERS
-from parksim.planners import STRATEGIES
+from parksim.planners import strategies, strategy_names
 from parksim.scenario import parse_scenario
 from parksim.state import check_path, decide_from_json
 
 ROOT = Path(__file__).resolve().parents[1]
 GAME = ("guarded", "secure")
-PLAYS = [(s, "exact") for s in STRATEGIES]
+PLAYS = [(s, "exact") for s in strategy_names("graph")]
 PLAYS += [(s, v) for s in GAME for v in ("enumerate", "sampled")]
 PLAY_IDS = [f"{s}-{v}" if s in GAME else s for s, v in PLAYS]
 TIMING = ("planner_ms_mean", "planner_ms_max")
@@ -70,7 +70,7 @@ def test_full_lot_waits_out_the_patience(strategy, solver, occupancy):
     assert record.occupancy == 1.0
 
 
-@pytest.mark.parametrize("strategy", [s for s in STRATEGIES if s != "oracle"])
+@pytest.mark.parametrize("strategy", [s.name for s in strategies("graph") if not s.needs_truth])
 def test_decide_with_counter_at_zero(strategy):
     """A state with nothing free anywhere still gets an admissible move, never an error."""
     state = {

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from parksim.cli import main
 from parksim.episode import run_graph_episode
 from parksim.lot import CORNERS
-from parksim.planners import SOLVERS, STRATEGIES
+from parksim.planners import SOLVERS, strategy_names
 from parksim.planners.actions import ActionSpaceTooLarge
 from parksim.record import OUTCOMES
 from parksim.scenario import SCHEMA, ScenarioError, load_scenario
@@ -95,7 +95,7 @@ def valid_scenarios(draw) -> dict:
             st.just({"mode": "fixed", "free": []}),
         )
     )
-    strategy = draw(st.sampled_from(STRATEGIES))
+    strategy = draw(st.sampled_from(strategy_names("graph")))
     solver = draw(st.sampled_from(SOLVERS))
     planner = {
         "strategy": strategy,
@@ -121,7 +121,9 @@ def valid_scenarios(draw) -> dict:
     if draw(st.booleans()):
         data["sweep"] = {
             "seeds": draw(st.sampled_from(["0..3", "5", "1,2,3"])),
-            "strategies": draw(st.lists(st.sampled_from(STRATEGIES), min_size=1, max_size=3)),
+            "strategies": draw(
+                st.lists(st.sampled_from(strategy_names("graph")), min_size=1, max_size=3)
+            ),
         }
     return data
 

@@ -18,19 +18,12 @@ from pathlib import Path
 from typing import NamedTuple
 
 from parksim.episode import BACKENDS
-from parksim.planners import (
-    SOLVER_STRATEGIES,
-    SOLVERS,
-    SUMO_ONLY_STRATEGIES,
-    check_solver,
-    check_strategy,
-)
+from parksim.errors import InputError
+from parksim.planners import SOLVERS, UnknownStrategy, check_solver, row_solver, strategy
 from parksim.scenario import Scenario, load_scenario, parse_seeds
 
-GAME_STRATEGIES = SOLVER_STRATEGIES  # the strategies whose rows name a solver
 
-
-class PlanError(ValueError):
+class PlanError(InputError):
     """A sweep that cannot be run as asked (the message says which setting and why)."""
 
 
@@ -53,9 +46,7 @@ def occupancy_key(value: float | str) -> float:
     return round(float(value), 9)
 
 
-def key_solver(strategy: str, solver: str) -> str:
-    """The solver a row names: the game strategies' solver, empty for the others."""
-    return solver if strategy in GAME_STRATEGIES else ""
+key_solver = row_solver  # the solver a row's key names (empty for strategies without one)
 
 
 @dataclass(frozen=True)
@@ -184,12 +175,10 @@ def plan_sweep(
             " install libsumo and sumolib, or use --backend graph"
         )
     for name in strategies:
-        if name in SUMO_ONLY_STRATEGIES and backend != "sumo":
-            raise PlanError(
-                f"--strategies: {name} needs --backend sumo (it is SUMO's own rerouting), got"
-                f" --backend {backend}"
-            )
-        check_strategy(name, allow_sumo=backend == "sumo")
+        try:
+            strategy(name, backend, "--strategies")
+        except UnknownStrategy as err:
+            raise PlanError(str(err)) from None
     try:
         seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))
     except ValueError as err:

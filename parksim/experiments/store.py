@@ -17,6 +17,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from parksim.errors import InputError
 from parksim.experiments.plan import EpisodeKey, occupancy_key
 from parksim.record import COLUMNS
 
@@ -41,7 +42,7 @@ DETERMINISTIC_COLUMNS = tuple(c for c in COLUMNS if c not in TIMING_COLUMNS)
 _I = {name: i for i, name in enumerate(COLUMNS)}
 
 
-class ResultsError(ValueError):
+class ResultsError(InputError):
     """A results file that cannot be used as asked (the message says why)."""
 
 

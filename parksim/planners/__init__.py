@@ -1,13 +1,17 @@
-"""Strategies by name. Every planner answers ``decide(knowledge, rng) -> Decision``.
+"""Strategies, described once. Every planner answers ``decide(knowledge, rng) -> Decision``.
 
-Build one with :func:`make_planner`; the oracle alone is given the truth (the free nodes).
+The catalogue below registers each strategy's description (:mod:`parksim.planners.registry`);
+checks, help texts, sweep keys and tests derive from it. Build a planner with
+:func:`make_planner`; a strategy that ``needs_truth`` is handed the free nodes through its
+``observe_truth`` hook.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection
+from collections.abc import Collection
 
-from parksim.planners.base import Decision, PlanContext, Planner, PlannerSettings
+from parksim.errors import InputError
+from parksim.planners.base import Decision, PlanContext, Planner, PlannerSettings, SeesTruth
 from parksim.planners.game import SOLVERS, ExpectedPlanner, GuardedPlanner, SecurePlanner
 from parksim.planners.heuristics import (
     MeekPlanner,
@@ -17,56 +21,85 @@ from parksim.planners.heuristics import (
     RandomPlanner,
 )
 from parksim.planners.oracle import OraclePlanner
+from parksim.planners.registry import (
+    BACKENDS,
+    StrategySpec,
+    UnknownStrategy,
+    register,
+    strategies,
+    strategy,
+    strategy_names,
+)
 
-_BUILDERS: dict[str, Callable[[PlanContext], Planner]] = {
-    "guarded": GuardedPlanner,
-    "secure": SecurePlanner,
-    "expected": ExpectedPlanner,
-    "prudent": PrudentPlanner,
-    "meek": MeekPlanner,
-    "optimistic": OptimisticPlanner,
-    "pick-a-row": PickARowPlanner,
-    "random": RandomPlanner,
-}
-# Strategies run by the planner interface; "sumo-reroute" exists on the SUMO backend only.
-STRATEGIES: tuple[str, ...] = (*_BUILDERS, "oracle")
-SUMO_ONLY_STRATEGIES: tuple[str, ...] = ("sumo-reroute",)
-# The strategies that take a game solver (and whose rows name it); "expected" takes none.
-SOLVER_STRATEGIES: tuple[str, ...] = ("guarded", "secure")
+# --- the catalogue (order: how lists and help texts show them) ---------------------------
+register(
+    StrategySpec(
+        "guarded", "paper eq. 6: least worst case per direction", GuardedPlanner, takes_solver=True
+    )
+)
+register(
+    StrategySpec(
+        "secure", "paper eq. 5: the traversal of least worst case", SecurePlanner, takes_solver=True
+    )
+)
+register(StrategySpec("expected", "guarded with the lot's average reply", ExpectedPlanner))
+register(StrategySpec("prudent", "nearest aisle, pass the first free spot", PrudentPlanner))
+register(StrategySpec("meek", "the first free spot met", MeekPlanner))
+register(StrategySpec("optimistic", "the door end first, then the first free", OptimisticPlanner))
+register(StrategySpec("pick-a-row", "aisles in door order, first free spot", PickARowPlanner))
+register(StrategySpec("random", "random admissible turns, first free spot", RandomPlanner))
+register(
+    StrategySpec("oracle", "knows the occupancy: the lower bound", OraclePlanner, needs_truth=True)
+)
+register(
+    StrategySpec("sumo-reroute", "SUMO's own parkingAreaReroute search", None, backends=("sumo",))
+)
 
 
-class UnknownStrategy(ValueError):
-    pass
-
-
-def check_strategy(name: str, allow_sumo: bool = False) -> None:
-    known = STRATEGIES + (SUMO_ONLY_STRATEGIES if allow_sumo else ())
-    if name not in known:
-        raise UnknownStrategy(f"strategy: expected one of {', '.join(known)}, got {name!r}")
-
-
-def check_solver(name: str) -> None:
+def check_solver(name: str, where: str = "solver") -> None:
     if name not in SOLVERS:
-        raise UnknownStrategy(f"solver: expected one of {', '.join(SOLVERS)}, got {name!r}")
+        raise UnknownStrategy(f"{where}: expected one of {', '.join(SOLVERS)}, got {name!r}")
+
+
+def row_solver(strategy_name: str, solver: str) -> str:
+    """The solver a record names: the strategy's when it takes one, else empty."""
+    return solver if strategy(strategy_name).takes_solver else ""
 
 
 def make_planner(name: str, ctx: PlanContext, free_nodes: Collection[str] | None = None) -> Planner:
-    check_strategy(name)
+    """A planner for ``name``; a truth-seeing one is shown ``free_nodes`` (empty if None)."""
+    spec = strategy(name, "graph")
     check_solver(ctx.settings.solver)
-    if name == "oracle":
-        return OraclePlanner(ctx, frozenset(free_nodes or ()))
-    return _BUILDERS[name](ctx)
+    assert spec.factory is not None  # every graph strategy has a planner
+    planner = spec.factory(ctx)
+    if spec.needs_truth:
+        observe_truth(planner, free_nodes or ())
+    return planner
+
+
+def observe_truth(planner: Planner, free_nodes: Collection[str]) -> None:
+    """Hand the truth to a planner whose strategy declares ``needs_truth``."""
+    if not isinstance(planner, SeesTruth):
+        raise InputError(f"strategy {planner.name!r} declares needs_truth without observe_truth")
+    planner.observe_truth(frozenset(free_nodes))
 
 
 __all__ = [
+    "BACKENDS",
     "Decision",
     "PlanContext",
     "Planner",
     "PlannerSettings",
-    "STRATEGIES",
     "SOLVERS",
-    "make_planner",
-    "check_strategy",
-    "check_solver",
+    "SeesTruth",
+    "StrategySpec",
     "UnknownStrategy",
+    "check_solver",
+    "make_planner",
+    "observe_truth",
+    "register",
+    "row_solver",
+    "strategies",
+    "strategy",
+    "strategy_names",
 ]

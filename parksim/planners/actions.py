@@ -19,12 +19,13 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from parksim.errors import InputError
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE, Lot
 from parksim.routes import INF, AisleGeometry
 
 
-class ActionSpaceTooLarge(ValueError):
+class ActionSpaceTooLarge(InputError):
     """Enumeration was asked for an action space beyond the configured limit."""
 
 

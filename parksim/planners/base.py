@@ -12,7 +12,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -89,6 +89,13 @@ class Planner(Protocol):
     name: str
 
     def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision: ...
+
+
+@runtime_checkable
+class SeesTruth(Protocol):
+    """The declared hook through which a full-information planner is told the free nodes."""
+
+    def observe_truth(self, free_nodes: frozenset[str]) -> None: ...
 
 
 # --- shared helpers ---------------------------------------------------------------------

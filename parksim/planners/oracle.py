@@ -22,6 +22,10 @@ class OraclePlanner:
     free_nodes: Collection[str] = field(default_factory=frozenset)  # nodes with a free spot
     name: str = "oracle"
 
+    def observe_truth(self, free_nodes: frozenset[str]) -> None:
+        """The truth, at entry and again whenever the backend lets it look (a new lap)."""
+        self.free_nodes = frozenset(free_nodes)
+
     def plan(self, knowledge: Knowledge) -> tuple[float, str | None, list[str]]:
         """(cost, target node, walk) of the cheapest free spot from here; target None if none."""
         ctx = self.ctx

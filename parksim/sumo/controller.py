@@ -25,10 +25,10 @@ from typing import Any
 
 import numpy as np
 
-from parksim.cli import BadInput
+from parksim.errors import InputError
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE
-from parksim.planners import Planner
+from parksim.planners import Planner, observe_truth, strategy
 from parksim.scenario import Scenario
 from parksim.sumo.netgen import NetFiles, NetMap
 from parksim.sumo.traffic import Traffic, sumo_errors
@@ -41,7 +41,7 @@ SEARCH_LIMIT_S = 3600.0  # simulated search time before an episode ends as timeo
 DECISION_LIMIT = 1000  # decisions at one instant without a move: only a livelock gets there
 
 
-class SumoUnavailable(BadInput):
+class SumoUnavailable(InputError):
     """SUMO cannot be started as asked (e.g. the GUI without a display): bad input to the CLI."""
 
 
@@ -280,6 +280,8 @@ class EgoRun:
         out.free_at_entry = counter
         out.free_nodes_at_entry = self.free_nodes()
         planner = make(out.free_nodes_at_entry)
+        sees_truth = strategy(planner.name).needs_truth
+        truth = out.free_nodes_at_entry
         knowledge = Knowledge.at_entrance(counter)
         expected: str | None = None
         lap_done_at: float | None = None
@@ -294,7 +296,7 @@ class EgoRun:
             and the planner decides once more. A complete lap starts a new one (the patience
             clock runs from the first); only a planner that never moves is an error.
             """
-            nonlocal lap_done_at
+            nonlocal lap_done_at, truth
             unbookable: set[str] = set()  # where a park failed at this instant
             for _ in range(DECISION_LIMIT):
                 if self.on_decision is not None:
@@ -306,9 +308,10 @@ class EgoRun:
                         return knowledge, None, False
                     out.replans += 1
                     unbookable.add(knowledge.here)
-                    if hasattr(planner, "free_nodes"):
+                    if sees_truth:
                         # the oracle's truth (taken at entry) is out of date here: it sees so
-                        planner.free_nodes = frozenset(planner.free_nodes) - {knowledge.here}
+                        truth = truth - {knowledge.here}
+                        observe_truth(planner, truth)
                     # book() tried every free spot here: none is left that the ego can stop for
                     knowledge = knowledge.sense_again(
                         0, self.api.simulation.getTime() - start_time
@@ -326,8 +329,9 @@ class EgoRun:
                     lap_done_at = self.api.simulation.getTime()
                 out.laps += 1
                 knowledge = knowledge.new_lap().with_counter(self.counter())
-                if hasattr(planner, "free_nodes"):  # the oracle looks again, as at the entry
-                    planner.free_nodes = self.free_nodes() - unbookable
+                if sees_truth:  # the oracle looks again, as at the entry
+                    truth = self.free_nodes() - unbookable
+                    observe_truth(planner, truth)
             raise RuntimeError(
                 f"the planner gave no move in {DECISION_LIMIT} decisions at {knowledge.here}"
                 " (a livelock)"

@@ -231,11 +231,12 @@ def test_occupancies_with_the_same_key_run_once(small_scenario, tmp_path):
     assert lines_of(tmp_path / "odd.csv")[1].count(",0.123456789,") == 1
 
 
-def test_the_episode_and_the_sweep_share_the_solver_strategies():
-    import parksim.episode
+def test_the_sweep_key_names_a_solver_only_for_strategies_that_take_one():
     from parksim.experiments import plan
-    from parksim.planners import SOLVER_STRATEGIES
+    from parksim.planners import strategies
 
-    assert plan.GAME_STRATEGIES is SOLVER_STRATEGIES
-    assert parksim.episode.SOLVER_STRATEGIES is SOLVER_STRATEGIES
+    for spec in strategies():
+        expected = "exact" if spec.takes_solver else ""
+        assert plan.key_solver(spec.name, "exact") == expected
     assert plan.key_solver("expected", "exact") == ""
+    assert plan.key_solver("guarded", "sampled") == "sampled"

@@ -7,19 +7,11 @@ import dataclasses
 import pytest
 
 from parksim.episode import run_episode
+from parksim.planners import strategy_names
 
 pytestmark = pytest.mark.sumo
 
-STRATEGIES = [
-    "guarded",
-    "secure",
-    "expected",
-    "prudent",
-    "meek",
-    "oracle",
-    "optimistic",
-    "pick-a-row",
-]
+STRATEGIES = [s for s in strategy_names("graph") if s != "random"]
 CASES = [("paper_iva", 0), ("paper_ivb", 0), ("paper_ivc", 0), ("paper_ivc", 1), ("paper_ivc", 2)]
 
 
