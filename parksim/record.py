@@ -1,94 +1,82 @@
-"""The per-episode result record and its CSV schema (SPEC section 7), shared by all backends."""
+"""The per-searcher result record and its CSV schema (SPEC section 7), shared by all backends.
+
+Every column is declared once, here, with how it is measured: ``measure`` reads the facts of
+one finished search (:class:`parksim.episodes.recorder.EpisodeFacts`: the scenario, the
+search log, the derived costs). The CSV columns are the declarations, in order, so a new metric
+column is one more :func:`column` line.
+"""
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, fields
+from typing import Any
 
-COLUMNS = (
-    "scenario",
-    "backend",
-    "strategy",
-    "solver",
-    "seed",
-    "occupancy",
-    "n_spots",
-    "free_at_entry",
-    "outcome",
-    "parked_node",
-    "cost",
-    "cost_running",
-    "cost_terminal",
-    "oracle_cost",
-    "regret",
-    "drive_m",
-    "walk_m",
-    "search_time_s",
-    "cycles",
-    "replans",
-    "laps",
-    "planner_ms_mean",
-    "planner_ms_max",
-    "approximate",
-    "error",
-    "path",
-    "parksim_version",
-    "sumo_version",
-    "scenario_hash",
-)
+from parksim import __version__
 
 OUTCOMES = ("parked", "no_spot", "timeout", "error")
+
+Measure = Callable[[Any], Any]
+
+
+def column(default: Any, measure: Measure, doc: str = "") -> Any:
+    """A record field: its default (a list factory for ``list``), its measure, what it means."""
+    meta = {"measure": measure, "doc": doc}
+    if default is list:
+        return field(default_factory=list, metadata=meta)
+    return field(default=default, metadata=meta)
 
 
 @dataclass
 class EpisodeResult:
-    """One episode. Costs: ``cost = w_r * cost_running + w_t * cost_terminal`` (NaN if unparked)."""
+    """One search. Costs: ``cost = w_r * cost_running + w_t * cost_terminal`` (NaN if unparked)."""
 
-    scenario: str
-    backend: str
-    strategy: str
-    seed: int
-    n_spots: int
-    free_at_entry: int
-    outcome: str
-    solver: str = ""
-    occupancy: float = math.nan  # occupied fraction at entry
-    parked_node: str = ""
-    cost: float = math.nan
-    cost_running: float = math.nan
-    cost_terminal: float = math.nan
-    oracle_cost: float = math.nan
-    regret: float = math.nan
+    scenario: str = column("", lambda f: f.scenario.name)
+    backend: str = column("", lambda f: f.backend)
+    strategy: str = column("", lambda f: f.strategy)
+    solver: str = column("", lambda f: f.solver, "the solver, for strategies that take one")
+    seed: int = column(0, lambda f: f.seed)
+    occupancy: float = column(math.nan, lambda f: f.occupancy, "occupied fraction at entry")
+    n_spots: int = column(0, lambda f: f.lot.n_spots)
+    free_at_entry: int = column(0, lambda f: f.log.free_at_entry)
+    outcome: str = column("", lambda f: f.log.outcome, " / ".join(OUTCOMES))
+    parked_node: str = column("", lambda f: f.parked or "")
+    cost: float = column(math.nan, lambda f: f.cost)
+    cost_running: float = column(math.nan, lambda f: f.cost_running)
+    cost_terminal: float = column(math.nan, lambda f: f.cost_terminal)
+    oracle_cost: float = column(math.nan, lambda f: f.oracle_cost)
+    regret: float = column(math.nan, lambda f: f.regret)
     # metres driven from the entrance node (the gate) to where the ego stops, on both backends:
-    # the graph sums the path's edge lengths from ``entrance`` (so the entrance-to-corner edge
-    # is in); SUMO reads the odometer from the end of its ``entrance`` edge (the gate junction).
+    # the graph sums the path's edge lengths from the entrance (so the entrance-to-corner edge
+    # is in); SUMO reads the odometer from the end of its entrance edge (the gate junction).
     # cost_running stays the scenario's cost of the node path, on both backends.
-    drive_m: float = 0.0
-    walk_m: float = math.nan
-    search_time_s: float = 0.0
+    drive_m: float = column(0.0, lambda f: f.log.drive_m)
+    walk_m: float = column(math.nan, lambda f: f.log.walk_m if f.parked else math.nan)
+    search_time_s: float = column(0.0, lambda f: f.log.search_time_s)
     # decision points: the entrance and every node the ego entered and was asked to decide at,
     # whatever the strategy (sumo-reroute: the entrance and every node it entered; SUMO's
     # rerouter may re-decide there). A re-decision at the same node (a replan, a new lap begun
     # there) is not a new cycle; ``replans`` and ``laps`` count those. ``max_cycles`` bounds it.
-    cycles: int = 0
-    replans: int = 0
+    cycles: int = column(0, lambda f: f.log.cycles)
+    replans: int = column(0, lambda f: f.log.replans)
     # laps driven: 1, plus one for each new lap the ego began after driving every aisle without
     # parking (only in SUMO with moving traffic; a static lot ends at the first lap's end)
-    laps: int = 1
-    planner_ms_mean: float = 0.0
-    planner_ms_max: float = 0.0
-    approximate: bool = False
-    error: str = ""
-    path: list[str] = field(default_factory=list)
-    parksim_version: str = ""
-    sumo_version: str = ""
-    scenario_hash: str = ""
+    laps: int = column(1, lambda f: f.log.laps)
+    planner_ms_mean: float = column(0.0, lambda f: f.planner_ms_mean)
+    planner_ms_max: float = column(0.0, lambda f: f.planner_ms_max)
+    approximate: bool = column(False, lambda f: f.log.approximate)
+    error: str = column("", lambda f: f.log.error)
+    path: list[str] = column(list, lambda f: list(f.log.path), "space-separated node ids")
+    parksim_version: str = column("", lambda f: __version__)
+    sumo_version: str = column("", lambda f: f.sumo_version)
+    scenario_hash: str = column("", lambda f: f.scenario.digest[:16])
 
     def row(self) -> dict:
         """The CSV row: the path as space-separated node ids."""
         data = asdict(self)
         data["path"] = " ".join(self.path)
-        return {k: data[k] for k in COLUMNS}
+        return data
 
     def to_json(self) -> dict:
         data = asdict(self)
@@ -96,3 +84,9 @@ class EpisodeResult:
             if isinstance(v, float) and not math.isfinite(v):
                 data[k] = None
         return data
+
+
+COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(EpisodeResult))
+MEASURES: tuple[tuple[str, Measure], ...] = tuple(
+    (f.name, f.metadata["measure"]) for f in fields(EpisodeResult)
+)

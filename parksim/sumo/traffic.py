@@ -4,7 +4,7 @@ The lot is pre-filled to the episode's occupancy (the spots :func:`draw_free_spo
 taken, parked with ``departPos="stop"``), then cars arrive (Poisson), each *claims* a free spot
 (uniformly, or weighted ``exp(-walk / door_scale_m)`` toward the door), parks for a time drawn
 from the declared distribution and leaves by the gate. A claim is exclusive among background
-cars, so no two of them head for one spot; when a spot is taken under a car's nose (the ego got
+cars, so no two of them head for one spot; when a spot is taken under a car's nose (a searcher got
 there first) the car re-claims another one, or leaves when none is left, instead of waiting in
 the aisle. ``arrivals_per_hour = 0`` freezes the lot: the pre-filled cars never leave.
 
@@ -12,7 +12,7 @@ Every random draw comes from the episode's seed, in three independent streams
 ``default_rng([seed, TRAFFIC_STREAM, k])``: the arrival clock (``k = ARRIVALS``), the parking
 times (``STAYS``: one per pre-filled car, then one per arrival, drawn as it arrives, turned away
 or not, and kept by the car if it has to re-claim) and the spot choices (``SPOTS``). Nothing the
-ego does (the spot it takes, a car re-claiming) draws from the first two, so the arrival
+searcher does (the spot it takes, a car re-claiming) draws from the first two, so the arrival
 schedule and each arrival's parking time are the same for every strategy run with the same
 seed; only the spot choices follow the lot as it is.
 """
@@ -20,6 +20,7 @@ seed; only the spot choices follow the lot as it is.
 from __future__ import annotations
 
 import math
+from collections.abc import Collection
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -53,7 +54,7 @@ def sumo_errors(api) -> tuple[type[BaseException], ...]:
 
 @dataclass
 class Traffic:
-    """Owns every background car; ``ego`` is told about through :meth:`ego_parked`."""
+    """Owns every background car; the searching vehicles are named to each step's calls."""
 
     api: Any  # libsumo or traci: the same API
     netmap: NetMap
@@ -140,18 +141,20 @@ class Traffic:
         self._schedule_next(0.0)
 
     # --- each step --------------------------------------------------------------------
-    def before_step(self, now: float, ego_target: str | None) -> None:
-        """Insert the arrivals due by the end of the coming step."""
+    def before_step(self, now: float, targets: Collection[str] = ()) -> None:
+        """Insert the arrivals due by the end of the coming step; none claims a searching
+        vehicle's booked ``targets``."""
         while self._next_arrival <= now:
-            self._arrive(self._next_arrival, ego_target)
+            self._arrive(self._next_arrival, targets)
             self._schedule_next(self._next_arrival)
 
-    def after_step(self, ego: str) -> None:
-        """Follow parking starts and ends; a car that lands on a taken spot moves on."""
+    def after_step(self, searchers: Collection[str]) -> None:
+        """Follow parking starts and ends; a car that lands on a taken spot moves on. A
+        searching vehicle (one of ``searchers``) keeps the spot it parks in."""
         sim = self.api.simulation
         for vid in sim.getParkingEndingVehiclesIDList():
             self.parked_in.pop(vid, None)
-            if vid == ego or vid not in self.holding:
+            if vid in searchers or vid not in self.holding:
                 continue
             spot = self.holding.pop(vid)
             if self.claims.get(spot) == vid:
@@ -167,20 +170,22 @@ class Traffic:
             spot = self.netmap.spot_of_area(area)
             others = [v for v, a in self.parked_in.items() if self.netmap.spot_of_area(a) == spot]
             self.parked_in[vid] = area
-            if vid == ego:  # the controller booked this spot: it is the ego's
+            if vid in searchers:  # the controller booked this spot: it is this searcher's
                 for other in others:  # parked in the twin area earlier in this same step
+                    if other in searchers:
+                        continue
                     self.parked_in.pop(other)
                     self._drop_shadow(spot)
                     self.api.vehicle.resume(other)
-                    self._reclaim(other, ego_target=spot)
+                    self._reclaim(other, exclude=(spot,))
                 holder = self.claims.get(spot)
-                if holder is not None and holder != ego:
-                    self._reclaim(holder, ego_target=spot)
+                if holder is not None and holder not in searchers:
+                    self._reclaim(holder, exclude=(spot,))
                 continue
-            if others:  # the ego parked there earlier in the same step: move on
+            if others:  # a searcher parked there earlier in the same step: move on
                 self.parked_in.pop(vid)
                 self.api.vehicle.resume(vid)
-                self._reclaim(vid, ego_target=spot)
+                self._reclaim(vid, exclude=(spot,))
                 continue
             if self.mirror_twins:
                 self._add_shadow(spot, area)
@@ -221,14 +226,14 @@ class Traffic:
             self._route_ids[edges] = rid
         return self._route_ids[edges]
 
-    def _candidates(self, exclude: str | None) -> list[int]:
+    def _candidates(self, exclude: Collection[str]) -> list[int]:
         return [
             i
             for i, s in enumerate(self._spot_ids)
-            if s not in self.claims and s != exclude and not self.spot_taken(s)
+            if s not in self.claims and s not in exclude and not self.spot_taken(s)
         ]
 
-    def _pick(self, exclude: str | None) -> str | None:
+    def _pick(self, exclude: Collection[str]) -> str | None:
         free = self._candidates(exclude)
         if not free:
             return None
@@ -245,11 +250,11 @@ class Traffic:
                 best = (area, path)
         return best  # type: ignore[return-value]
 
-    def _arrive(self, due: float, ego_target: str | None) -> None:
+    def _arrive(self, due: float, exclude: Collection[str]) -> None:
         self.arrivals += 1
         stay = self.stay()  # drawn for every arrival, so the k-th arrival's stay is fixed
         self.schedule.append((due, stay))
-        spot = self._pick(ego_target)
+        spot = self._pick(exclude)
         if spot is None:
             self.turned_away += 1
             return
@@ -262,13 +267,13 @@ class Traffic:
         self.claims[spot] = vid
         self.holding[vid] = spot
 
-    def _reclaim(self, vid: str, ego_target: str | None) -> None:
+    def _reclaim(self, vid: str, exclude: Collection[str]) -> None:
         """``vid`` lost its spot: head for another one, or leave."""
         self.reclaims += 1
         old = self.holding.pop(vid, None)
         if old is not None and self.claims.get(old) == vid:
             del self.claims[old]
-        spot = self._pick(ego_target)
+        spot = self._pick(exclude)
         veh = self.api.vehicle
         try:
             edge = veh.getRoadID(vid)

@@ -18,12 +18,12 @@ def take_while_deciding(node: str):
     state: dict = {"counters": []}
 
     def hook(run, knowledge):
-        state["counters"].append((knowledge.counter, run.counter()))
+        state["counters"].append((knowledge.counter, run.world.counter()))
         if knowledge.here != node or "taken" in state:
             return
         api = run.api
         heading = api.vehicle.getRoadID("ego").rsplit(".", 1)[1]
-        spots = run.free_spots_at(node)
+        spots = run.world.free_spots_at(node)
         state["taken"] = spots
         for i, spot in enumerate(spots):
             twin = next(a for a in run.netmap.areas_of_spot(spot) if not a.endswith(heading))
@@ -33,11 +33,11 @@ def take_while_deciding(node: str):
             api.vehicle.setParkingAreaStop(f"thief{i}", twin, duration=1e5)
         api.vehicle.setSpeed("ego", 0.0)
         for _ in range(20):
-            if not run.free_spots_at(node):
+            if not run.world.free_spots_at(node):
                 break
-            run.step()
+            run.world.step()
         api.vehicle.setSpeed("ego", -1)
-        assert not run.free_spots_at(node)
+        assert not run.world.free_spots_at(node)
 
     return state, hook
 
@@ -64,9 +64,9 @@ def test_a_set_up_error_is_an_error_record_and_sumo_is_closed(scenario, monkeypa
     with the message, not an exception, and SUMO is closed for the next episode."""
     import libsumo
 
-    from parksim.sumo import controller
+    from parksim.sumo import backend
 
-    monkeypatch.setattr(controller, "SETTLE_LIMIT_S", -1.0)
+    monkeypatch.setattr(backend, "SETTLE_LIMIT_S", -1.0)
     record = run_sumo_episode(scenario("paper_ivb"), "guarded", 0)
     assert record.outcome == "error"
     assert "pre-filled cars did not all get into their stalls" in record.error
@@ -88,7 +88,7 @@ def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
         if knowledge.here != "entrance" or log.get("added"):
             return
         log["added"] = True
-        api, traffic = run.api, run.traffic
+        api, traffic = run.api, run.world.traffic
         # a background car on the aisle's other lane, held until it reaches the twin area in
         # the very step the ego reaches its own (found by trying the release times)
         api.vehicle.add(
@@ -101,7 +101,7 @@ def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
         api.vehicle.setStop("a999", "r1c2.w", pos=0.4, laneIndex=0, duration=-1, until=23.0)
         api.vehicle.setParkingAreaStop("a999", twin, duration=1e5)
         traffic.claims[spot], traffic.holding["a999"] = "a999", spot
-        step = run.step
+        step = run.world.step
 
         def checked_step():
             now = step()
@@ -113,11 +113,11 @@ def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
                 sum(pa.getVehicleCount(a) for a in run.netmap.areas_of_spot(s.id))
                 for s in run.lot.spots
             ]
-            if max(held) > 1 or run.counter() != held.count(0):
-                log["bad"].append((now, held, run.counter()))
+            if max(held) > 1 or run.world.counter() != held.count(0):
+                log["bad"].append((now, held, run.world.counter()))
             return now
 
-        run.step = checked_step
+        run.world.step = checked_step
 
     record = run_sumo_episode(sc, "meek", 0, traffic=False, on_decision=hook)
     assert ("a999", "ego") in log["starts"], "the race did not happen: retune the release time"

@@ -249,7 +249,7 @@ def fill_the_lot(state: dict, fill: bool = True):
     when it gets there. Logs the traffic and, at each decision, (time, re-claims so far)."""
 
     def hook(run, knowledge):
-        api, traffic = run.api, run.traffic
+        api, traffic = run.api, run.world.traffic
         state["traffic"] = traffic
         state.setdefault("log", []).append((api.simulation.getTime(), traffic.reclaims))
         if not fill or "filled" in state:

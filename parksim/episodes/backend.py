@@ -1,0 +1,144 @@
+"""The backend interface: what the episode engine needs of a world and of its agents.
+
+A backend builds a world from a scenario and a seed (the lot, its occupancy, the background
+traffic if it has any), puts one agent in it per searching vehicle, and lets :func:`drive` run
+them: the driver steps the world and calls every agent still searching, each step, until none
+is. Backends are found by name in :data:`BACKEND_MODULES` (imported when first asked for), so
+this layer never imports a backend that lives above it (SUMO).
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from parksim.episodes.search import SearchLimits, SearchLog
+from parksim.errors import InputError
+from parksim.occupancy import PLANNER_STREAM, stream
+from parksim.scenario import Scenario
+
+# backend name -> the module whose ``BACKEND`` implements it
+BACKEND_MODULES = {"graph": "parksim.episodes.graph", "sumo": "parksim.sumo.backend"}
+BACKENDS: tuple[str, ...] = tuple(BACKEND_MODULES)
+FIRST_SEARCHER = "ego"
+
+
+class EpisodeError(RuntimeError):
+    """An episode could not run to an outcome (the message says why)."""
+
+
+@dataclass(frozen=True)
+class Searcher:
+    """One searching vehicle of an episode: its id, its strategy, its own planner stream."""
+
+    vehicle: str
+    strategy: str
+    index: int = 0
+
+    def rng(self, seed: int) -> np.random.Generator:
+        """The first searcher draws from the episode's planner stream, the k-th from its own."""
+        if self.index == 0:
+            return stream(seed, PLANNER_STREAM)
+        return np.random.default_rng([int(seed), PLANNER_STREAM, self.index])
+
+
+def searchers(strategies: Sequence[str]) -> tuple[Searcher, ...]:
+    """One searcher per strategy: ``ego``, ``ego2``, ``ego3``..."""
+    return tuple(
+        Searcher(FIRST_SEARCHER if i == 0 else f"{FIRST_SEARCHER}{i + 1}", s, i)
+        for i, s in enumerate(strategies)
+    )
+
+
+def limits_of(scenario: Scenario) -> SearchLimits:
+    return SearchLimits(scenario.episode.max_cycles, scenario.episode.patience_s)
+
+
+class World(Protocol):
+    """The running lot, as the driver and the agents see it."""
+
+    def now(self) -> float:
+        """Simulated seconds."""
+        ...
+
+    def step(self) -> float:
+        """Advance the world one step; the new time."""
+        ...
+
+    def counter(self) -> int:
+        """The lot's free-spot counter, as every searching vehicle may read it."""
+        ...
+
+    def free_nodes(self) -> frozenset[str]:
+        """The nodes with a free spot now (the truth: for the oracle and the recorder)."""
+        ...
+
+
+class Agent(Protocol):
+    """One searching vehicle: a state machine the driver calls once per world step."""
+
+    log: SearchLog
+
+    def act(self, now: float) -> None:
+        """Do what is due at ``now``; sets ``log.done`` when the search is over."""
+        ...
+
+
+@dataclass
+class EpisodeRun:
+    """What a backend ran: the scenario as run, one search log per searcher."""
+
+    scenario: Scenario
+    logs: list[SearchLog]
+    sumo_version: str = ""
+
+
+class Backend(Protocol):
+    """Runs the searchers of one episode on one kind of world."""
+
+    name: str
+
+    def run(
+        self,
+        scenario: Scenario,
+        searchers: Sequence[Searcher],
+        seed: int,
+        solver: str | None,
+        **options,
+    ) -> EpisodeRun: ...
+
+
+def drive(
+    world: World, agents: Sequence[Agent], catch: tuple[type[BaseException], ...] = ()
+) -> None:
+    """Call every searching agent, step the world, until every search is over.
+
+    An exception of a ``catch`` type raised by an agent ends that agent's search as an error
+    (the others go on); the world's own failures propagate to the backend.
+    """
+    now = world.now()
+    while True:
+        searching = False
+        for agent in agents:
+            if agent.log.done:
+                continue
+            try:
+                agent.act(now)
+            except catch as err:
+                agent.log.fail(err)
+            searching |= not agent.log.done
+        if not searching:
+            return
+        now = world.step()
+
+
+def backend(name: str) -> Backend:
+    """The backend called ``name``."""
+    module = BACKEND_MODULES.get(name)
+    if module is None:
+        raise InputError(f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)}")
+    return importlib.import_module(module).BACKEND

@@ -1,0 +1,397 @@
+"""Searching vehicles in SUMO, as state machines the driver calls once per step (SPEC section 6).
+
+Each time a planner-driven vehicle enters the edge of a graph node it senses that node's spots,
+reads the lot's counter (the free spots left by SUMO's parking occupancy), and asks its planner,
+which gets nothing else from SUMO. The agent then books the stop (``setParkingAreaStop`` on a
+free area of this edge) or extends the route to the next node. A target taken before it gets
+there leads to a new decision at once (a *replan*), never to a car waiting in the aisle.
+
+The ``sumo-reroute`` agent instead leaves its vehicle to SUMO's own ``parkingAreaReroute``, and
+is measured by the same rules (:class:`~parksim.episodes.search.SearchLog`): a cycle per node
+entered, the cycle limit, and giving up (``no_spot``) a patience after a lap of every aisle
+without parking.
+
+Every agent goes through the same states: waiting at the gate while the lot shows full (giving
+up when the patience runs out), being inserted at the entrance, then searching.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from parksim.episodes.backend import Searcher, limits_of
+from parksim.episodes.decide import timed_decide
+from parksim.episodes.search import SearchLog
+from parksim.knowledge import Knowledge
+from parksim.planners import Planner, observe_truth, strategy
+
+if TYPE_CHECKING:
+    from parksim.sumo.backend import SumoWorld
+
+ENTRANCE_EDGE = "entrance"
+EXIT_EDGES = ("exit", "leave")  # the ways out through the gate
+PARK_DURATION_S = 1e6
+SETTLE_LIMIT_S = 60.0  # at most this long to get a car into the network or into its stall
+DECISION_LIMIT = 1000  # decisions at one instant without a move: only a livelock gets there
+
+DecisionHook = Callable[["SumoAgent", Knowledge], None]
+BookedHook = Callable[["SumoAgent", str], None]
+
+
+class SumoAgent:
+    """One searching vehicle in the running simulation: the states every strategy shares."""
+
+    def __init__(
+        self,
+        world: SumoWorld,
+        searcher: Searcher,
+        on_decision: DecisionHook | None = None,
+        on_booked: BookedHook | None = None,
+    ) -> None:
+        self.world = world
+        self.api = world.api
+        self.netmap = world.netmap
+        self.lot = world.lot
+        self.vehicle = searcher.vehicle
+        self.episode = world.scenario.episode
+        self.log = SearchLog(searcher.vehicle, searcher.strategy, limits_of(world.scenario))
+        # called at every decision, after sensing (sumo-reroute: at every node it enters)
+        self.on_decision = on_decision
+        self.on_booked = on_booked  # called when a stop is booked
+        self.target: str | None = None  # the spot booked
+        self.target_area: str | None = None
+        self._act = self._at_gate
+        self._gate_since: float | None = None
+        self._inserted_at = 0.0
+        self.start_time = 0.0
+        self.odo0 = 0.0
+        self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
+        self.last_edge = ENTRANCE_EDGE
+
+    def act(self, now: float) -> None:
+        self._act(now)
+
+    # --- the states every agent shares ---------------------------------------------------
+    def _at_gate(self, now: float) -> None:
+        """Hold the vehicle at the gate while the lot shows full; give up when the patience
+        runs out (at once in a frozen lot)."""
+        if self._gate_since is None:
+            self._gate_since = now
+        if self.world.counter() <= 0:
+            patience = self.episode.patience_s
+            if self.world.frozen or now - self._gate_since >= patience:
+                self.log.finish("no_spot", patience, 0.0)
+            return
+        self.before_insert()
+        self.world.add_searcher(self.vehicle, self.episode.speed_mps)
+        self._inserted_at = self.world.now()
+        self._act = self._inserting
+        self._inserting(self._inserted_at, fresh=True)
+
+    def _inserting(self, now: float, fresh: bool = False) -> None:
+        if not fresh and now - self._inserted_at > SETTLE_LIMIT_S:
+            raise RuntimeError(f"{self.vehicle} could not be inserted at the entrance")
+        if self.vehicle not in self.api.vehicle.getIDList():
+            return
+        self._act = self.search
+        self.begin()
+
+    def before_insert(self) -> None:
+        """What the agent does before its vehicle enters (nothing, unless it says so)."""
+
+    def begin(self) -> None:
+        """The vehicle is on the entrance edge: the search begins."""
+        raise NotImplementedError
+
+    def search(self, now: float) -> None:
+        """One step of the search."""
+        raise NotImplementedError
+
+    # --- measurements -------------------------------------------------------------------
+    def enter(self) -> None:
+        """What the search starts from: the clock, the odometer at the gate, the lot seen."""
+        self.start_time = self.world.now()
+        self.odo0 = self._gate_odometer()
+        self.gate = self.odo0
+        self.log.free_at_entry = self.world.counter()
+        self.log.free_nodes_at_entry = self.world.free_nodes()
+
+    def _gate_odometer(self) -> float:
+        """The odometer reading at the gate (the end of the entrance edge), read while the
+        vehicle is still on that edge: ``drive_m`` counts from there, as the graph's path does
+        from the entrance node."""
+        veh, vid = self.api.vehicle, self.vehicle
+        rest = self.api.lane.getLength(veh.getLaneID(vid)) - veh.getLanePosition(vid)
+        return veh.getDistance(vid) + rest
+
+    def through_gate(self, now: float) -> bool:
+        """Track the gate; True in the first step the vehicle is past it (the search clock and
+        odometer restart there)."""
+        if self.gate is None:
+            return False
+        if self.api.vehicle.getRoadID(self.vehicle) == ENTRANCE_EDGE:
+            self.gate = self._gate_odometer()
+            return False
+        self.start_time, self.odo0, self.gate = now, self.gate, None
+        return True
+
+    def driven(self) -> float:
+        return self.api.vehicle.getDistance(self.vehicle) - self.odo0
+
+    def finish_parked(self) -> None:
+        veh, vid = self.api.vehicle, self.vehicle
+        stops = veh.getStops(vid, 1)
+        area = stops[0].stoppingPlaceID if stops else self.target_area
+        spot = self.netmap.spot_of_area(area)
+        self.log.parked_spot = spot
+        self.log.parked_node = self.netmap.spot(spot).node
+        self.log.finish("parked", self.world.now() - self.start_time, self.driven())
+        x, y = veh.getPosition(vid)
+        self.log.walk_m = math.dist((x, y), self.world.door_xy)
+
+    def finish_timeout(self, elapsed: float) -> None:
+        self.log.finish("timeout", elapsed, self.driven())
+
+    def arrive(self, knowledge: Knowledge, node: str, elapsed: float) -> Knowledge:
+        return knowledge.arrive(
+            node, len(self.world.free_spots_at(node)), self.world.counter(), elapsed
+        )
+
+    def decision_hook(self, knowledge: Knowledge) -> None:
+        if self.on_decision is not None:
+            self.on_decision(self, knowledge)
+
+
+class PlannerAgent(SumoAgent):
+    """A vehicle driven by a planner's decisions, one edge at a time."""
+
+    def __init__(
+        self,
+        world: SumoWorld,
+        searcher: Searcher,
+        make: Callable[[frozenset[str]], Planner],
+        rng: np.random.Generator,
+        on_decision: DecisionHook | None = None,
+        on_booked: BookedHook | None = None,
+    ) -> None:
+        super().__init__(world, searcher, on_decision, on_booked)
+        self.make, self.rng = make, rng
+        self.expected: str | None = None
+
+    def begin(self) -> None:
+        self.enter()
+        log = self.log
+        self.planner = self.make(log.free_nodes_at_entry)
+        self.sees_truth = strategy(self.planner.name).needs_truth
+        self.truth = log.free_nodes_at_entry
+        self.knowledge = Knowledge.at_entrance(log.free_at_entry)
+        log.cycles += 1  # the entrance: the first node where the vehicle decides
+        self.decide(ENTRANCE_EDGE)
+
+    def decide(self, edge: str) -> None:
+        """Ask the planner until it gives a move, a park that books, or the lap gives out.
+
+        A park that cannot be booked (the spots were taken, or the vehicle can no longer stop
+        for them) is a replan: it senses again what it can still book here, reads the counter
+        again, and the planner decides once more. A complete lap starts a new one (the patience
+        clock runs from the first); only a planner that never moves is an error. A lap that
+        gives out in a frozen lot ends the search (``no_spot``, the patience added).
+        """
+        log, world, knowledge = self.log, self.world, self.knowledge
+        unbookable: set[str] = set()  # where a park failed at this instant
+        for _ in range(DECISION_LIMIT):
+            self.decision_hook(knowledge)
+            decision = timed_decide(self.planner, knowledge, self.rng, log.times)
+            log.approximate |= decision.approximate
+            if decision.park:
+                if self.book(knowledge.here, edge):
+                    self.knowledge, self.expected = knowledge, None
+                    return
+                log.replans += 1
+                unbookable.add(knowledge.here)
+                if self.sees_truth:
+                    # the oracle's truth (taken at entry) is out of date here: it sees so
+                    self.truth = self.truth - {knowledge.here}
+                    observe_truth(self.planner, self.truth)
+                # book() tried every free spot here: none is left that it can stop for
+                knowledge = knowledge.sense_again(0, world.now() - self.start_time).with_counter(
+                    world.counter()
+                )
+                continue
+            if decision.next is not None:
+                self.api.vehicle.setRoute(
+                    self.vehicle, [edge, *self.netmap.move_edges(knowledge.here, decision.next)]
+                )
+                self.knowledge, self.expected = knowledge, decision.next
+                return
+            # the lap is complete without parking
+            if world.frozen:
+                self.knowledge, self.expected = knowledge, None
+                log.finish(
+                    "no_spot",
+                    world.now() - self.start_time + self.episode.patience_s,
+                    self.driven(),
+                )
+                return
+            log.lap_complete(world.now())
+            knowledge = knowledge.new_lap().with_counter(world.counter())
+            if self.sees_truth:  # the oracle looks again, as at the entry
+                self.truth = world.free_nodes() - unbookable
+                observe_truth(self.planner, self.truth)
+        raise RuntimeError(
+            f"the planner gave no move in {DECISION_LIMIT} decisions at {knowledge.here}"
+            " (a livelock)"
+        )
+
+    def search(self, now: float) -> None:
+        log, veh, vid = self.log, self.api.vehicle, self.vehicle
+        if vid not in veh.getIDList():
+            raise RuntimeError(f"{vid} left the network on {self.last_edge}")
+        self.through_gate(now)
+        if self.target is not None:
+            if veh.isStoppedParking(vid):
+                self.finish_parked()
+                return
+            if self._target_taken():
+                log.replans += 1
+                veh.replaceStop(vid, 0, "")
+                self.target = self.target_area = None
+                free = len(self.world.free_spots_at(self.knowledge.here))
+                self.knowledge = self.knowledge.sense_again(
+                    free, now - self.start_time
+                ).with_counter(self.world.counter())
+                self.decide(self.last_edge)
+                return
+        elapsed = now - self.start_time
+        if log.out_of_time(elapsed):
+            self.finish_timeout(elapsed)
+            return
+        if log.out_of_patience(now):
+            log.finish("no_spot", elapsed, self.driven())
+            return
+        edge = veh.getRoadID(vid)
+        if edge == self.last_edge or edge.startswith(":"):
+            return
+        self.last_edge = edge
+        node = self.netmap.node_of_edge(edge)
+        if node is None:
+            return
+        if node != self.expected:
+            raise RuntimeError(f"{vid} arrived at {node}, expected {self.expected}")
+        if not log.entered(node):  # a decision is due here, and none is left
+            self.finish_timeout(elapsed)
+            return
+        self.knowledge = self.arrive(self.knowledge, node, elapsed)
+        self.decide(edge)
+
+    def book(self, node: str, edge: str) -> bool:
+        """Book a stop at a free spot of ``node`` beside ``edge`` that no other searcher has
+        booked; False if none can be reached."""
+        heading = edge.rsplit(".", 1)[1]
+        booked = self.world.targets(but=self)
+        for spot in self.world.free_spots_at(node):
+            if spot in booked:
+                continue
+            area = f"{spot}.{heading}"
+            try:
+                self.api.vehicle.setParkingAreaStop(self.vehicle, area, duration=PARK_DURATION_S)
+            except self.world.errors:
+                continue
+            self.target, self.target_area = spot, area
+            if self.on_booked is not None:
+                self.on_booked(self, spot)
+            return True
+        return False
+
+    def _target_taken(self) -> bool:
+        pa = self.api.parkingarea
+        return any(pa.getVehicleCount(a) > 0 for a in self.netmap.areas_of_spot(self.target))
+
+
+class RerouteAgent(SumoAgent):
+    """SUMO's own search: the vehicle heads for the area nearest the gate; SUMO's rerouter
+    does the rest.
+
+    Measured as the planners are: a cycle at the entrance and at each node entered, the cycle
+    limit checked on entering a node, and the lap rule. A lap is complete when the vehicle
+    reaches a connector having driven every aisle since the lap began; with frozen traffic that
+    ends the search (``no_spot``, the patience added, as for the planners), otherwise it drives
+    on and gives up ``patience_s`` after the first complete lap. A vehicle that SUMO sends out
+    through the gate (or off the net) gives up there, with the patience added.
+    """
+
+    def before_insert(self) -> None:
+        sim = self.api.simulation
+        best = None
+        for area in self.netmap.all_areas:
+            edge = self.netmap.lane_of_area(area).rsplit("_", 1)[0]
+            route = sim.findRoute(ENTRANCE_EDGE, edge)
+            if route.edges and (best is None or route.length < best[0] - 1e-9):
+                best = (route.length, area, tuple(route.edges))
+        _, self._first_area, self._first_route = best
+
+    def begin(self) -> None:
+        veh, vid = self.api.vehicle, self.vehicle
+        veh.setRoute(vid, list(self._first_route))
+        veh.setParkingAreaStop(vid, self._first_area, duration=PARK_DURATION_S)
+        self.target_area = self._first_area
+        self.enter()
+        self.odometer = veh.getDistance(vid)
+        self.knowledge = Knowledge.at_entrance(self.log.free_at_entry)
+        self.log.cycles += 1  # the entrance
+        self.decision_hook(self.knowledge)
+        self.reroutes = 0
+
+    def give_up(self, elapsed: float, waited: float) -> None:
+        self.log.replans = self.reroutes
+        self.log.finish("no_spot", elapsed + waited, self.odometer - self.odo0)
+
+    def search(self, now: float) -> None:
+        log, veh, vid = self.log, self.api.vehicle, self.vehicle
+        patience = self.episode.patience_s
+        elapsed = now - self.start_time
+        if vid not in veh.getIDList():  # SUMO took it off the net
+            self.give_up(elapsed, patience)
+            return
+        self.odometer = veh.getDistance(vid)
+        if self.through_gate(now):
+            elapsed = 0.0
+        if veh.isStoppedParking(vid):
+            log.replans = self.reroutes
+            self.finish_parked()
+            return
+        self.reroutes = max(self.reroutes, int(veh.getParameter(vid, "parking.rerouteCount") or 0))
+        if log.out_of_time(elapsed):
+            log.replans = self.reroutes
+            self.finish_timeout(elapsed)
+            return
+        if log.out_of_patience(now):
+            self.give_up(elapsed, 0.0)
+            return
+        edge = veh.getRoadID(vid)
+        if edge == self.last_edge or edge.startswith(":"):
+            return
+        self.last_edge = edge
+        if edge in EXIT_EDGES:  # sent out through the gate
+            self.give_up(elapsed, patience)
+            return
+        node = self.netmap.node_of_edge(edge)
+        if node is None:
+            return
+        if not log.entered(node):
+            log.replans = self.reroutes
+            self.finish_timeout(elapsed)
+            return
+        self.knowledge = self.arrive(self.knowledge, node, elapsed)
+        self.decision_hook(self.knowledge)
+        if self.lot.aisle_of(node) is None and not self.knowledge.unvisited_aisles(self.lot):
+            # every aisle driven in this lap without parking
+            if self.world.frozen:
+                self.give_up(elapsed, patience)
+                return
+            log.lap_complete(now)
+            self.knowledge = self.knowledge.new_lap()

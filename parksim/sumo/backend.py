@@ -1,0 +1,193 @@
+"""The SUMO backend: the running simulation as a world, its searching vehicles as agents.
+
+The lot starts with the occupancy :func:`draw_free_spots` gives the seed (so with frozen traffic
+the SUMO lot is the graph lot), background traffic runs from the same seed for every strategy,
+and each search is measured in SUMO: ``drive_m`` (odometer from the gate, the end of the
+entrance edge, to the stop), ``search_time_s`` (from the gate to the stop starting, or the wait
+at a full gate), ``walk_m`` (from the stall to the door, in SUMO geometry). The cost J is
+computed from the driven node path with the scenario's cost model; the oracle plans on the
+occupancy when the vehicle enters (:mod:`parksim.episodes.recorder`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+from typing import Any
+
+from parksim.episodes.backend import EpisodeRun, Searcher, drive
+from parksim.occupancy import draw_free_spots
+from parksim.planners import make_planner
+from parksim.scenario import Scenario
+from parksim.sumo import sumo_version
+from parksim.sumo.agents import (
+    ENTRANCE_EDGE,
+    SETTLE_LIMIT_S,
+    BookedHook,
+    DecisionHook,
+    PlannerAgent,
+    RerouteAgent,
+    SumoAgent,
+)
+from parksim.sumo.controller import open_sumo, step_length
+from parksim.sumo.netgen import NetMap, net_for
+from parksim.sumo.traffic import Traffic, sumo_errors
+
+REROUTE = "sumo-reroute"
+SEARCHER_TYPE = "ego"
+SEARCHER_ROUTE = "ego_start"
+
+
+def door_xy(netmap: NetMap, point: tuple[float, float]) -> tuple[float, float]:
+    """A lot point in SUMO coordinates (the same scale as the nodes; y points up)."""
+    sx, sy = netmap.scale
+    return (point[0] * sx, -point[1] * sy)
+
+
+class SumoWorld:
+    """One running simulation: SUMO, its background traffic, and the searching vehicles."""
+
+    def __init__(
+        self,
+        api: Any,  # libsumo or traci: the same API
+        netmap: NetMap,
+        scenario: Scenario,
+        traffic: Traffic,
+        door_xy: tuple[float, float],
+    ) -> None:
+        self.api, self.netmap, self.scenario, self.traffic = api, netmap, scenario, traffic
+        self.door_xy = door_xy
+        self.lot = netmap.lot
+        self.errors = sumo_errors(api)
+        self.agents: list[SumoAgent] = []
+        self.searcher_ids: frozenset[str] = frozenset()
+        self._searcher_type = False
+
+    def join(self, agents: Sequence[SumoAgent]) -> None:
+        """The searching vehicles of this episode (the traffic leaves their spots to them)."""
+        self.agents = list(agents)
+        self.searcher_ids = frozenset(a.vehicle for a in self.agents)
+
+    # --- the clock ----------------------------------------------------------------------
+    def now(self) -> float:
+        return self.api.simulation.getTime()
+
+    def step(self) -> float:
+        self.traffic.before_step(self.now(), self.targets())
+        self.api.simulationStep()
+        self.traffic.after_step(self.searcher_ids)
+        return self.api.simulation.getTime()
+
+    def settle(self) -> None:
+        """Step until the pre-filled cars are in their stalls, then warm up the traffic."""
+        start = self.now()
+        while self.traffic.unsettled:
+            if self.step() - start > SETTLE_LIMIT_S:
+                raise RuntimeError("the pre-filled cars did not all get into their stalls")
+        if not self.traffic.frozen:
+            end = self.now() + self.scenario.traffic.warmup_s
+            while self.now() < end:
+                self.step()
+
+    # --- the lot, as a searching vehicle may know it -------------------------------------
+    @property
+    def frozen(self) -> bool:
+        return self.traffic.frozen
+
+    def counter(self) -> int:
+        """The lot's free-spot counter: the spots with a car in neither of their two areas
+        (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
+        twin area does not count twice)."""
+        return sum(not self.traffic.spot_taken(s.id) for s in self.lot.spots)
+
+    def free_spots_at(self, node: str) -> list[str]:
+        return [
+            f"{node}{side}"
+            for side in self.lot.nodes[node].sides
+            if not self.traffic.spot_taken(f"{node}{side}")
+        ]
+
+    def free_nodes(self) -> frozenset[str]:
+        return frozenset(n for n in self.lot.spot_nodes if self.free_spots_at(n))
+
+    def targets(self, but: SumoAgent | None = None) -> frozenset[str]:
+        """The spots the searching vehicles (but ``but``) have booked."""
+        return frozenset(a.target for a in self.agents if a is not but and a.target is not None)
+
+    # --- searching vehicles ---------------------------------------------------------------
+    def add_searcher(self, vehicle: str, speed: float) -> None:
+        """Put a searching vehicle on the entrance edge (inserted at a coming step)."""
+        if not self._searcher_type:
+            vt = self.api.vehicletype
+            vt.copy("DEFAULT_VEHTYPE", SEARCHER_TYPE)
+            vt.setMaxSpeed(SEARCHER_TYPE, speed)
+            vt.setSpeedDeviation(SEARCHER_TYPE, 0.0)
+            self.api.route.add(SEARCHER_ROUTE, [ENTRANCE_EDGE])
+            self._searcher_type = True
+        self.api.vehicle.add(vehicle, SEARCHER_ROUTE, typeID=SEARCHER_TYPE, departSpeed="max")
+        self.api.vehicle.setSpeedFactor(vehicle, 1.0)
+
+
+class SumoBackend:
+    name = "sumo"
+
+    def run(
+        self,
+        scenario: Scenario,
+        searchers: Sequence[Searcher],
+        seed: int,
+        solver: str | None,
+        gui: bool = False,
+        on_decision: DecisionHook | None = None,
+        on_booked: BookedHook | None = None,
+        traffic: bool = True,
+        use_traci: bool = False,
+    ) -> EpisodeRun:
+        """``traffic=False`` freezes the background whatever the scenario says.
+
+        ``gui=True`` watches the run in sumo-gui (traci; needs a display), ``use_traci=True``
+        runs headless SUMO through traci instead of libsumo (same results, slower).
+        ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
+        decision and booking (for tests and instrumentation); ``agent.world`` is the running
+        simulation.
+        """
+        if not traffic:
+            scenario = replace(scenario, traffic=replace(scenario.traffic, arrivals_per_hour=0.0))
+        ctx = scenario.context(solver)
+        lot = ctx.lot
+        netmap = NetMap(lot)
+        files = net_for(scenario)
+        dt = step_length(scenario, netmap)
+        door = door_xy(netmap, ctx.costs.target_point)
+        free_spots = draw_free_spots(lot, scenario.occupancy, seed)
+        taken = [s.id for s in lot.spots if s.id not in free_spots]
+        rerouting = any(s.strategy == REROUTE for s in searchers)
+        with open_sumo(files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci) as api:
+            bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting)
+            world = SumoWorld(api, netmap, scenario, bg, door)
+            agents: list[SumoAgent] = []
+            for searcher in searchers:
+                if searcher.strategy == REROUTE:
+                    agents.append(RerouteAgent(world, searcher, on_decision, on_booked))
+                    continue
+
+                def make(free_nodes, name=searcher.strategy):
+                    return make_planner(name, ctx, free_nodes=free_nodes)
+
+                agents.append(
+                    PlannerAgent(world, searcher, make, searcher.rng(seed), on_decision, on_booked)
+                )
+            world.join(agents)
+            try:  # set-up errors too become error records; open_sumo closes SUMO either way
+                bg.define_types(scenario.episode.speed_mps)
+                bg.prefill(taken)
+                world.settle()
+                drive(world, agents, catch=(Exception,))
+            except Exception as err:  # noqa: BLE001 - the records say what went wrong
+                for agent in agents:
+                    if not agent.log.done:
+                        agent.log.fail(err)
+        return EpisodeRun(scenario, [a.log for a in agents], sumo_version())
+
+
+BACKEND = SumoBackend()
