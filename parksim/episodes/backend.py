@@ -90,9 +90,10 @@ class Agent(Protocol):
 
 @dataclass
 class EpisodeRun:
-    """What a backend ran: the scenario as run, one search log per searcher."""
+    """What a backend ran: the scenario as run, the solver in effect, a search log each."""
 
     scenario: Scenario
+    solver: str
     logs: list[SearchLog]
     sumo_version: str = ""
 

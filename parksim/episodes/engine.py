@@ -30,9 +30,8 @@ def run_searchers(
     for name in strategies:
         strategy_spec(name, backend)
     ran = impl.run(scenario, searchers(strategies), seed, solver, **options)
-    settings_solver = ran.scenario.context(solver).settings.solver
     return [
-        record(EpisodeFacts(ran.scenario, backend, seed, settings_solver, log, ran.sumo_version))
+        record(EpisodeFacts(ran.scenario, backend, seed, ran.solver, log, ran.sumo_version))
         for log in ran.logs
     ]
 

@@ -168,7 +168,7 @@ class GraphBackend:
             )
             agents.append(agent)
         drive(world, agents)
-        return EpisodeRun(scenario, [a.log for a in agents])
+        return EpisodeRun(scenario, ctx.settings.solver, [a.log for a in agents])
 
 
 BACKEND = GraphBackend()

@@ -8,8 +8,6 @@ once: the parked node, the costs, the oracle's cost at entry, the regret, the pl
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
@@ -29,74 +27,41 @@ def oracle_cost(scenario: Scenario, free_nodes: set[str] | frozenset[str], count
     return cost if target is not None else math.nan
 
 
-@dataclass
 class EpisodeFacts:
-    """What the record's columns read about one searching vehicle's finished search."""
+    """What the record's columns read about one searching vehicle's finished search; the
+    shared quantities are derived once, here."""
 
-    scenario: Scenario
-    backend: str
-    seed: int
-    settings_solver: str  # the solver in effect
-    log: SearchLog
-    sumo_version: str = ""
-
-    @property
-    def strategy(self) -> str:
-        return self.log.strategy
-
-    @cached_property
-    def lot(self) -> Lot:
-        return self.scenario.lot()
-
-    @property
-    def solver(self) -> str:
-        return row_solver(self.strategy, self.settings_solver)
-
-    @property
-    def occupancy(self) -> float:
+    def __init__(
+        self,
+        scenario: Scenario,
+        backend: str,
+        seed: int,
+        settings_solver: str,  # the solver in effect
+        log: SearchLog,
+        sumo_version: str = "",
+    ) -> None:
+        self.scenario, self.backend, self.seed, self.log = scenario, backend, seed, log
+        self.sumo_version = sumo_version
+        self.strategy = log.strategy
+        self.solver = row_solver(log.strategy, settings_solver)
+        ctx = scenario.context()
+        self.lot: Lot = ctx.lot
         n = self.lot.n_spots
-        return 1.0 - self.log.free_at_entry / n if n else math.nan
-
-    @cached_property
-    def parked(self) -> str | None:
-        return self.log.parked_node if self.log.outcome == "parked" else None
-
-    @cached_property
-    def cost_running(self) -> float:
-        if self.parked is None:
-            return math.nan
-        return self.scenario.context().costs.running(self.log.path)
-
-    @property
-    def cost_terminal(self) -> float:
-        if self.parked is None:
-            return math.nan
-        return self.scenario.context().costs.terminal[self.parked]
-
-    @cached_property
-    def cost(self) -> float:
-        if self.parked is None:
-            return math.nan
-        return self.scenario.context().costs.total(self.cost_running, self.parked)
-
-    @cached_property
-    def oracle_cost(self) -> float:
-        free = self.log.free_nodes_at_entry
-        return oracle_cost(self.scenario, free, self.log.free_at_entry) if free else math.nan
-
-    @property
-    def regret(self) -> float:
-        if self.parked is None or math.isnan(self.oracle_cost):
-            return math.nan
-        return self.cost - self.oracle_cost
-
-    @property
-    def planner_ms_mean(self) -> float:
-        return float(np.mean(self.log.times)) if self.log.times else 0.0
-
-    @property
-    def planner_ms_max(self) -> float:
-        return float(np.max(self.log.times)) if self.log.times else 0.0
+        self.occupancy = 1.0 - log.free_at_entry / n if n else math.nan
+        free = log.free_nodes_at_entry
+        self.oracle_cost = oracle_cost(scenario, free, log.free_at_entry) if free else math.nan
+        self.parked = log.parked_node if log.outcome == "parked" else None
+        self.cost_running = self.cost_terminal = self.cost = self.regret = math.nan
+        if self.parked is not None:
+            costs = ctx.costs
+            self.cost_running = costs.running(log.path)
+            self.cost_terminal = costs.terminal[self.parked]
+            self.cost = costs.total(self.cost_running, self.parked)
+            if not math.isnan(self.oracle_cost):
+                self.regret = self.cost - self.oracle_cost
+        times = log.times
+        self.planner_ms_mean = float(np.mean(times)) if times else 0.0
+        self.planner_ms_max = float(np.max(times)) if times else 0.0
 
 
 def record(facts: EpisodeFacts) -> EpisodeResult:

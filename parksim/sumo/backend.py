@@ -187,7 +187,7 @@ class SumoBackend:
                 for agent in agents:
                     if not agent.log.done:
                         agent.log.fail(err)
-        return EpisodeRun(scenario, [a.log for a in agents], sumo_version())
+        return EpisodeRun(scenario, ctx.settings.solver, [a.log for a in agents], sumo_version())
 
 
 BACKEND = SumoBackend()
