@@ -1,9 +1,9 @@
-"""The SUMO backend: network generation, background traffic and the ego's controller.
+"""The SUMO backend: network generation, background traffic, the world and its agents.
 
 ``netgen`` builds a SUMO network from a lot's layout (one edge per graph node and heading),
-``traffic`` runs the background cars, ``controller`` drives the ego through a planner, and
-``episode`` turns one run into the same :class:`~parksim.record.EpisodeResult` as the graph
-backend. Planners never import this package.
+``controller`` starts SUMO, ``traffic`` runs the background cars, ``agents`` are the searching
+vehicles (planner-driven or SUMO's own reroute), and ``backend`` is the running simulation as a
+world for :mod:`parksim.episodes` (found there by name). Planners never import this package.
 """
 
 from __future__ import annotations

@@ -146,6 +146,7 @@ class SumoAgent:
         veh, vid = self.api.vehicle, self.vehicle
         stops = veh.getStops(vid, 1)
         area = stops[0].stoppingPlaceID if stops else self.target_area
+        assert area is not None  # it stopped in an area it was sent to
         spot = self.netmap.spot_of_area(area)
         self.log.parked_spot = spot
         self.log.parked_node = self.netmap.spot(spot).node
@@ -308,6 +309,7 @@ class PlannerAgent(SumoAgent):
         return False
 
     def _target_taken(self) -> bool:
+        assert self.target is not None
         pa = self.api.parkingarea
         return any(pa.getVehicleCount(a) > 0 for a in self.netmap.areas_of_spot(self.target))
 
@@ -332,6 +334,8 @@ class RerouteAgent(SumoAgent):
             route = sim.findRoute(ENTRANCE_EDGE, edge)
             if route.edges and (best is None or route.length < best[0] - 1e-9):
                 best = (route.length, area, tuple(route.edges))
+        if best is None:
+            raise RuntimeError("no parking area can be reached from the entrance")
         _, self._first_area, self._first_route = best
 
     def begin(self) -> None:
