@@ -167,7 +167,7 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
 
 
 # Modules that add subcommands: each has ``register(subparsers)``.
-EXTENSIONS: tuple[str, ...] = ("parksim.sumo.cli", "parksim.experiments.cli")
+EXTENSIONS: tuple[str, ...] = ("parksim.sumo.cli", "parksim.experiments.cli", "parksim.osm.cli")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,5 @@
+"""The one error the import raises for input it cannot use (the CLI prints it as one line)."""
+
+
+class OsmImportError(ValueError):
+    """An OSM extract, an option or an output folder the import cannot use."""
