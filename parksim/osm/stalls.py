@@ -95,7 +95,12 @@ def _candidates(edge, size: StallSize) -> Iterable[tuple[str, float, float, Poin
 
 
 def _clear_of_roads(centre: Point, edge, net, size: StallSize) -> bool:
-    """No other road's lane runs through the stall (a crossing aisle, the public road)."""
+    """No other road's lane runs through the stall (a crossing aisle, the public road) and the
+    stall does not stand in a junction."""
+    for node in net.getNodes():
+        shape = node.getShape()
+        if len(shape) >= 3 and geomhelper.isWithin(centre, shape):
+            return False
     own = {edge.getID()} | {
         e.getID() for e in edge.getToNode().getOutgoing() if e.getToNode() is edge.getFromNode()
     }
