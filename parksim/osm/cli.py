@@ -7,33 +7,29 @@ from pathlib import Path
 
 
 def _door(text: str | None) -> tuple[float, float] | None:
-    from parksim.cli import BadInput
+    from parksim.osm import OsmImportError
 
     if text is None:
         return None
     try:
         x, y = (float(v) for v in text.split(","))
     except ValueError:
-        raise BadInput(f"--door: expected X,Y in network metres, got {text!r}") from None
+        raise OsmImportError(f"--door: expected X,Y in network metres, got {text!r}") from None
     return (x, y)
 
 
 def cmd_import_osm(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
-    from parksim.osm import OsmImportError, import_osm
+    from parksim.osm import import_osm
     from parksim.osm.stalls import StallSize
 
-    try:
-        result = import_osm(
-            args.osm,
-            args.out,
-            name=args.name,
-            size=StallSize(args.stall_width, args.stall_depth),
-            door=_door(args.door),
-            overwrite=args.overwrite,
-        )
-    except OsmImportError as err:
-        raise BadInput(str(err)) from None
+    result = import_osm(
+        args.osm,
+        args.out,
+        name=args.name,
+        size=StallSize(args.stall_width, args.stall_depth),
+        door=_door(args.door),
+        overwrite=args.overwrite,
+    )
     print(f"places     {len(result.stalls)} in {result.additional}")
     print(f"network    {result.net} (entrance {result.entrance}, exit {result.exit})")
     print(f"door       {result.door[0]:.2f}, {result.door[1]:.2f}")

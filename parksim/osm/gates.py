@@ -21,7 +21,7 @@ def _reaches(net, start, goal) -> bool:
     return path is not None
 
 
-def _longest(edges: list) -> object:
+def _longest(edges: list):
     return min(edges, key=lambda e: (-e.getLength(), e.getID()))
 
 

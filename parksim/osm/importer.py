@@ -6,6 +6,7 @@ place at the end, so a failed import leaves DIR as it was and nothing is written
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import tempfile
@@ -126,7 +127,7 @@ def import_osm(
     overwrite: bool = False,
 ) -> ImportResult:
     """Write ``<name>.net.xml``, ``<name>.add.xml`` and ``<name>.toml`` into ``out_dir``."""
-    if size.width <= 0 or size.depth <= 0:
+    if not all(math.isfinite(v) and v > 0 for v in (size.width, size.depth)):
         raise OsmImportError(f"stall size: expected positive metres, got {size}")
     if not osm.is_file():
         raise OsmImportError(f"{osm}: no such file")

@@ -83,8 +83,17 @@ def test_files_already_in_dir_are_kept_unless_overwrite_is_given(tmp_path, capsy
         (["{lot}", "--out", "{tmp}/out", "--door", "1;2"], "--door: expected X,Y"),
         (["{lot}", "--out", "{tmp}/out", "--door", "1e6,0"], "outside the network"),
         (["{lot}", "--out", "{tmp}/out", "--stall-width", "0"], "positive metres"),
+        (["{lot}", "--out", "{tmp}/out", "--stall-depth", "nan"], "positive metres"),
     ],
-    ids=["missing file", "out is a file", "no parent", "bad door", "far door", "zero width"],
+    ids=[
+        "missing file",
+        "out is a file",
+        "no parent",
+        "bad door",
+        "far door",
+        "zero width",
+        "nan depth",
+    ],
 )
 def test_bad_arguments_are_refused_in_one_line(argv, words, tmp_path, capsys):
     (tmp_path / "a_file").write_text("keep")

@@ -151,3 +151,12 @@ def test_a_given_door_is_written_as_given(tmp_path):
     osm = EXTRACTS / f"{LOTS[0]}.osm"
     lot = import_lot(osm, tmp_path / "out", "--door", "40.5,60.25")
     assert lot.scenario["network"]["door"] == [40.5, 60.25]
+
+
+def test_wider_stalls_give_fewer_places_of_that_width(imported, tmp_path):
+    wide = import_lot(imported.osm, tmp_path / "wide", "--stall-width", "5.0")
+    assert all(
+        float(a.get("endPos")) - float(a.get("startPos")) == pytest.approx(5.0, abs=0.01)
+        for a in wide.areas
+    )
+    assert 0 < len(wide.areas) <= len(imported.areas) // 2 + 2
