@@ -12,6 +12,7 @@ from collections.abc import Collection
 
 from parksim.errors import InputError
 from parksim.planners.base import Decision, PlanContext, Planner, PlannerSettings, SeesTruth
+from parksim.planners.bayes import BayesPlanner
 from parksim.planners.game import SOLVERS, ExpectedPlanner, GuardedPlanner, SecurePlanner
 from parksim.planners.heuristics import (
     MeekPlanner,
@@ -43,6 +44,7 @@ register(
     )
 )
 register(StrategySpec("expected", "guarded with the lot's average reply", ExpectedPlanner))
+register(StrategySpec("bayes", "least expected cost with the same information", BayesPlanner))
 register(StrategySpec("prudent", "nearest aisle, pass the first free spot", PrudentPlanner))
 register(StrategySpec("meek", "the first free spot met", MeekPlanner))
 register(StrategySpec("optimistic", "the door end first, then the first free", OptimisticPlanner))

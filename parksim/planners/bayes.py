@@ -1,0 +1,340 @@
+"""bayes: the searcher of least expected cost with the same information (SPEC section 11).
+
+Prior: given the counter ``F``, every set of ``F`` free spots is equally likely. After any drive
+the posterior is uniform again over the ``U`` spots not yet seen in this lap, with
+``f = n_a(k)`` of them free (exchangeability), so the belief is (where the car stands, its
+heading, the aisles driven in this lap, ``f``). Arriving at a node with ``m`` unseen spots
+reveals ``j`` free ones with the hypergeometric probability ``C(f, j) C(U - f, m - j) / C(U, m)``;
+the Bellman equation over that belief, solved here by memoised backward induction, gives the
+policy of least expected ``J = w_r J_r + w_t J_t`` among every policy that uses only the counter
+and the spots sensed, under the movement rules every planner obeys (forward in an aisle, no
+U-turns, each aisle once per lap).
+
+How it is solved. Once the car turns into an aisle it drives all of it, so the decisions are
+"which aisle next" at the connectors and "park here or go on" at each free node. The value of
+turning into aisle ``a`` from side ``s`` with aisles ``D`` driven is a vector over ``f = 0..N``
+(independent of the counter, so one table per lot and costs serves every counter, cycle and
+episode: see :func:`tables`), computed node by node backwards from the aisle's far end, where
+the value is the best next aisle. Each reachable (aisle, side, driven set) is solved once.
+
+Passed free spots. A spot passed in this lap can only be reached again on a new lap, after every
+aisle has been driven; on a static lot the car never gets there without parking while ``f > 0``
+(the spots not yet seen still hold ``f`` free ones, and every remaining traversal passes them),
+and with ``f = 0`` it parks at a free node, since driving on can only end the lap empty-handed.
+So the model's value at the end of a lap is "no spot" (``inf``); the exception is a car that
+stands on a node with nothing free while ``f = 0`` (the counter fell under it, in traffic): the
+remaining problem is then deterministic, and bayes values each direction by the cheapest walk
+that completes the lap and drives, on the next lap, to the best free spot it passed.
+
+Limits. The table has one entry per (aisle, side, driven subset) that can be reached, so the work
+grows as ``2^R`` with ``R`` aisles to drive: exact while ``2^R x R x C`` stays under
+:data:`MAX_WORK` = 60,000 (8 aisles of 27 columns, 10 of 5; the 300-spot default lot, 6 aisles,
+needs about 10,000 and is solved in full in about 0.2 s, then read from the table). The table
+holds one vector of ``N + 1`` floats per aisle node state, so memory grows the same way. Beyond it bayes falls
+back to the ``expected`` values (the average reply of one look-ahead per direction) and flags the
+decision ``approximate``, as secure does when it samples.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from parksim.costs import CostModel
+from parksim.knowledge import Knowledge
+from parksim.lot import ENTRANCE, Lot
+from parksim.planners.base import Decision, PlanContext, directions, not_above
+from parksim.planners.worst_case import expected_guarded
+from parksim.routes import INF, reach
+
+MAX_WORK = 60_000  # 2^R x R x C node steps: above this the exact table is not built
+
+Entry = tuple[int, str, float]  # (aisle row, side "L"/"R" it is entered from, connector cost)
+
+
+@lru_cache(maxsize=1024)
+def _reveal(unseen: int, places: int, n: int) -> np.ndarray:
+    """P(j free among ``places`` spots | f free among ``unseen``), shape (places + 1, n + 1).
+
+    Rows are j = 0..places, columns f = 0..n (f above ``unseen`` is clipped: never reached).
+    """
+    f = np.minimum(np.arange(n + 1, dtype=float), unseen)
+    out = np.zeros((places + 1, n + 1))
+    for j in range(places + 1):
+        term = np.full(n + 1, float(math.comb(places, j)))
+        for i in range(j):
+            term *= f - i
+        for i in range(places - j):
+            term *= unseen - f - i
+        for i in range(places):
+            term /= unseen - i
+        out[j] = np.clip(term, 0.0, None)
+    return out
+
+
+@dataclass(eq=False)
+class BayesTables:
+    """The value vectors over ``f`` of one lot and cost model, filled as they are asked for."""
+
+    lot: Lot
+    costs: CostModel
+    n: int  # spots in the lot: vectors run over f = 0..n
+    entered: dict[tuple[int, str, frozenset[int]], np.ndarray] = field(default_factory=dict)
+    inside: dict[tuple[str, str, frozenset[int]], np.ndarray] = field(default_factory=dict)
+    exits: dict[tuple[str, str | None, frozenset[int]], np.ndarray] = field(default_factory=dict)
+    lap_ends: dict[tuple, dict[tuple[str, str], float]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        lot = self.lot
+        self.aisle_set = frozenset(lot.aisles)
+        self.aisle_capacity = {
+            a: sum(lot.capacity(x) for x in lot.aisle_nodes(a)) for a in lot.aisles
+        }
+        self.no_spot = np.full(self.n + 1, INF)
+
+    # --- movement on the connectors --------------------------------------------------
+    def entries(self, node: str, prev: str | None, driven: frozenset[int]) -> list[Entry]:
+        """Aisles the car can turn into next from connector state (``prev`` -> ``node``)."""
+        lot, edge = self.lot, self.costs.edge
+        out: list[Entry] = []
+        stack = [(node, prev, 0.0)]
+        while stack:
+            cur, p, cost = stack.pop()
+            side = "L" if lot.nodes[cur].col == 1 else "R"
+            for nxt in lot.next_nodes(p, cur):
+                kind = lot.nodes[nxt].kind
+                if kind == "spot":
+                    row = lot.nodes[nxt].row
+                    if row in self.aisle_set and row not in driven:
+                        out.append((row, side, cost))
+                elif kind == "connector":
+                    stack.append((nxt, cur, cost + edge[(cur, nxt)]))
+        return out
+
+    def connector_value(self, node: str, prev: str | None, driven: frozenset[int]) -> np.ndarray:
+        """Expected cost to go from connector state (``prev`` -> ``node``), per f."""
+        key = (node, prev, driven)
+        found = self.exits.get(key)
+        if found is not None:
+            return found
+        w_r = self.costs.w_running
+        best = self.no_spot
+        for row, side, cost in self.entries(node, prev, driven):
+            best = np.minimum(best, w_r * cost + self.aisle_value(row, side, driven))
+        self.exits[key] = best
+        return best
+
+    # --- the aisles ------------------------------------------------------------------
+    def aisle_value(self, row: int, side: str, driven: frozenset[int]) -> np.ndarray:
+        """Expected cost to go from the connector at the ``side`` end of ``row``, turning in."""
+        key = (row, side, driven)
+        found = self.entered.get(key)
+        if found is None:
+            conn = self.lot.connector(row, side)  # type: ignore[arg-type]
+            first = self._span(row, side)[0]
+            found = self.costs.w_running * self.costs.edge[(conn, first)]
+            found = found + self.node_value(first, conn, driven)
+            self.entered[key] = found
+        return found
+
+    def _span(self, row: int, side: str) -> list[str]:
+        nodes = list(self.lot.aisle_nodes(row))
+        return nodes if side == "L" else nodes[::-1]
+
+    def node_value(self, node: str, prev: str, driven: frozenset[int]) -> np.ndarray:
+        """Expected cost to go on arriving at aisle node ``node`` (its spots not yet seen).
+
+        ``driven``: the aisles driven before this one. The values of the nodes further on come
+        first (backward induction along the aisle), each stored.
+        """
+        key = (node, prev, driven)
+        found = self.inside.get(key)
+        if found is not None:
+            return found
+        lot, costs = self.lot, self.costs
+        row = lot.nodes[node].row
+        span = self._span(row, "L" if lot.nodes[prev].col < lot.nodes[node].col else "R")
+        start = span.index(node)
+        eastward = span[0] == lot.aisle_nodes(row)[0]
+        entry_conn = lot.connector(row, "L" if eastward else "R")
+        exit_conn = lot.connector(row, "R" if eastward else "L")
+        prevs = [entry_conn, *span[:-1]]
+        after = driven | {row}
+        # resume from the nearest node further on whose value is known, else from the far end
+        known = next(
+            (i for i in range(start + 1, len(span)) if (span[i], prevs[i], driven) in self.inside),
+            None,
+        )
+        if known is None:
+            last = len(span) - 1
+            go_on = costs.w_running * costs.edge[(span[last], exit_conn)] + self.connector_value(
+                exit_conn, span[last], after
+            )
+        else:
+            last = known - 1
+            go_on = (
+                costs.w_running * costs.edge[(span[last], span[known])]
+                + self.inside[(span[known], prevs[known], driven)]
+            )
+        unseen = sum(self.aisle_capacity[a] for a in self.aisle_set - after)
+        unseen += sum(lot.capacity(x) for x in span[last + 1 :])
+        for i in range(last, start - 1, -1):
+            here = span[i]
+            places = lot.capacity(here)
+            unseen += places
+            arrived = self._arrive(here, places, unseen, go_on)
+            self.inside[(here, prevs[i], driven)] = arrived
+            if i > start:
+                go_on = costs.w_running * costs.edge[(span[i - 1], here)] + arrived
+        return self.inside[key]
+
+    def _arrive(self, here: str, places: int, unseen: int, go_on: np.ndarray) -> np.ndarray:
+        """Value on arrival: reveal j free with its probability, then park or go on."""
+        if places == 0:
+            return go_on
+        park = self.costs.park_cost(here)
+        prob = _reveal(unseen, places, self.n)
+        out = np.zeros(self.n + 1)
+        for j in range(places + 1):
+            # going on after j free here leaves f - j free: shift the vector by j
+            shifted = np.full(self.n + 1, INF)
+            shifted[j:] = go_on[: self.n + 1 - j]
+            choice = np.minimum(park, shifted) if j else shifted
+            p = prob[j]
+            out += np.where(p > 0, p * np.where(p > 0, choice, 0.0), 0.0)
+        return out
+
+
+@lru_cache(maxsize=4)
+def tables(lot: Lot, costs: CostModel) -> BayesTables:
+    """The per-lot, per-costs table: every episode and counter reads the same one."""
+    return BayesTables(lot, costs, lot.n_spots)
+
+
+def exact_work(lot: Lot, knowledge: Knowledge) -> int:
+    """Node steps the exact table may need from here: 2^R x R x C for R aisles still to drive."""
+    left = len(knowledge.unvisited_aisles(lot))
+    return (2**left) * max(1, left) * lot.columns
+
+
+def _lap_ends(
+    tab: BayesTables, node: str, prev: str | None, driven: frozenset[int]
+) -> dict[tuple[str, str], float]:
+    """The cheapest running cost to finish the lap at each end state (end node, its prev)."""
+    key = (node, prev, driven)
+    found = tab.lap_ends.get(key)
+    if found is not None:
+        return found
+    lot, edge = tab.lot, tab.costs.edge
+    ends: dict[tuple[str, str], float] = {}
+    if driven >= tab.aisle_set:
+        ends[(node, prev or ENTRANCE)] = 0.0
+    for row, side, cost in tab.entries(node, prev, driven):
+        span = tab._span(row, side)
+        conn = lot.connector(row, side)  # type: ignore[arg-type]
+        exit_conn = lot.connector(row, "R" if side == "L" else "L")  # type: ignore[arg-type]
+        walk = [conn, *span, exit_conn]
+        through = sum(edge[(a, b)] for a, b in zip(walk, walk[1:], strict=False))
+        for end, more in _lap_ends(tab, exit_conn, span[-1], driven | {row}).items():
+            ends[end] = min(ends.get(end, INF), cost + through + more)
+    tab.lap_ends[key] = ends
+    return ends
+
+
+def _second_lap_values(
+    ctx: PlanContext, knowledge: Knowledge, moves: list[str]
+) -> dict[str, float]:
+    """With f = 0 and nothing free here: finish the lap, then drive to the best passed spot."""
+    lot, costs, geo = ctx.lot, ctx.costs, ctx.geo
+    tab = tables(lot, costs)
+    passed = [n for n in knowledge.visited_nodes if knowledge.seen.get(n, 0) > 0 and n in geo.index]
+    values = {m: INF for m in moves}
+    if not passed:
+        return values
+    idx = np.array([geo.index[n] for n in passed])
+    spotless = frozenset(range(1, lot.rows + 1)) - frozenset(lot.aisles)
+    for move in moves:
+        driven = knowledge.visited_aisles(lot)
+        base, node, prev = costs.edge[(knowledge.here, move)], move, knowledge.here
+        if lot.nodes[move].kind == "spot":  # drive the rest of this aisle first
+            driven |= {lot.nodes[move].row}
+            while lot.nodes[node].kind == "spot":
+                (nxt,) = lot.next_nodes(prev, node)
+                base += costs.edge[(node, nxt)]
+                prev, node = node, nxt
+        for (end, end_prev), cost in _lap_ends(tab, node, prev, driven).items():
+            run = reach(geo, end_prev, end, spotless).costs()[idx]
+            total = costs.w_running * (base + cost + run) + costs.w_terminal * geo.terminal[idx]
+            values[move] = min(values[move], float(np.min(total)))
+    return values
+
+
+@dataclass
+class BayesPlanner:
+    """bayes: least expected cost under the uniform prior, re-solved from the counter each cycle.
+
+    ``values`` are the expected costs to go of each direction, ``park_cost`` the cost of parking
+    here; it parks when that is not above the best direction's expected cost.
+    """
+
+    ctx: PlanContext
+    name: str = "bayes"
+
+    def decide(self, knowledge: Knowledge, rng: np.random.Generator) -> Decision:
+        ctx = self.ctx
+        lot, costs = ctx.lot, ctx.costs
+        moves = directions(lot, knowledge, costs)
+        free_here = knowledge.free_here() > 0
+        park_cost = costs.park_cost(knowledge.here) if free_here else INF
+        if not moves:
+            return Decision(park=free_here, next=None, park_cost=_finite(park_cost))
+        f = knowledge.n_available(lot)
+        approximate = False
+        if exact_work(lot, knowledge) > MAX_WORK:
+            values = expected_guarded(ctx, knowledge, moves)
+            approximate = True
+        elif f == 0 and not free_here:
+            values = _second_lap_values(ctx, knowledge, moves)
+        else:
+            values = self.expected_values(knowledge, moves, f)
+        best = moves[0]
+        for move in moves[1:]:
+            if values[move] < values[best] and not not_above(values[best], values[move]):
+                best = move
+        park = free_here and not_above(park_cost, values[best])
+        return Decision(park, None if park else best, values, _finite(park_cost), approximate)
+
+    def expected_values(self, knowledge: Knowledge, moves: list[str], f: int) -> dict[str, float]:
+        """Expected cost to go of each move, from the table (built on first use)."""
+        lot, costs = self.ctx.lot, self.ctx.costs
+        tab = tables(lot, costs)
+        here = knowledge.here
+        driven = knowledge.visited_aisles(lot)
+        row = lot.aisle_of(here)
+        out: dict[str, float] = {}
+        for move in moves:
+            step = costs.w_running * costs.edge[(here, move)]
+            node = lot.nodes[move]
+            if node.kind == "spot" and row == node.row:  # on along the current aisle
+                value = tab.node_value(move, here, driven - {row})
+            elif node.kind == "spot":  # turning into a new aisle
+                value = tab.node_value(move, here, driven)
+            else:
+                value = tab.connector_value(move, here, driven)
+            out[move] = float(step + value[f])
+        return out
+
+
+def _finite(value: float) -> float | None:
+    return None if value == INF else value
+
+
+def expected_cost_at_entrance(ctx: PlanContext, counter: int) -> float:
+    """bayes's expected J from the entrance with ``counter`` free spots (the table's value)."""
+    planner = BayesPlanner(ctx)
+    knowledge = Knowledge.at_entrance(counter)
+    moves = directions(ctx.lot, knowledge, ctx.costs)
+    return min(planner.expected_values(knowledge, moves, counter).values())
