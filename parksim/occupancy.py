@@ -2,9 +2,17 @@
 
 Every strategy run with the same scenario and seed sees the same occupancy (paired comparison):
 the draw uses its own stream of the seed, untouched by what the planners draw.
+
+``mode = "exhaustive"`` enumerates instead of drawing: seed ``i`` is the ``i``-th set of
+``free_count`` spots in lexicographic order of their positions in ``lot.spots`` (row by row, left
+to right, side ``u`` before ``d``), so seeds ``0..C(N, k) - 1`` run every arrangement once and a
+sweep's means are exact expectations under the uniform prior. At most
+:data:`MAX_ARRANGEMENTS` arrangements.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -14,6 +22,7 @@ from parksim.scenario import OccupancySpec, ScenarioError, resolve_free_spots
 OCCUPANCY_STREAM = 1
 PLANNER_STREAM = 2
 TRAFFIC_STREAM = 3
+MAX_ARRANGEMENTS = 100_000  # exhaustive mode refuses lots with more arrangements than this
 
 
 def stream(seed: int, which: int) -> np.random.Generator:
@@ -40,6 +49,9 @@ def draw_free_spots(lot: Lot, spec: OccupancySpec, seed: int) -> frozenset[str]:
     if spec.mode == "fixed":
         return resolve_free_spots(lot, spec.free)
     count = free_spot_count(lot, spec)
+    if spec.mode == "exhaustive":
+        ids = [s.id for s in lot.spots]
+        return frozenset(ids[i] for i in arrangement(len(ids), count, seed))
     ids = [s.id for s in lot.spots]
     picked = stream(seed, OCCUPANCY_STREAM).choice(len(ids), size=count, replace=False)
     return frozenset(ids[i] for i in sorted(picked))
@@ -51,3 +63,30 @@ def free_per_node(lot: Lot, free_spots: frozenset[str]) -> dict[str, int]:
     for spot in free_spots:
         out[spot_node[spot]] = out.get(spot_node[spot], 0) + 1
     return out
+
+
+def arrangement_count(lot: Lot, spec: OccupancySpec) -> int:
+    """How many sets of free spots an exhaustive occupancy enumerates."""
+    return math.comb(lot.n_spots, free_spot_count(lot, spec))
+
+
+def arrangement(n: int, k: int, index: int) -> tuple[int, ...]:
+    """The ``index``-th ``k``-subset of ``range(n)`` in lexicographic order (as
+    ``itertools.combinations`` lists them), without listing the ones before it."""
+    total = math.comb(n, k)
+    if not 0 <= index < total:
+        raise ScenarioError(
+            f"occupancy: mode = 'exhaustive' has {total} arrangements (seeds 0..{total - 1}),"
+            f" got seed {index}"
+        )
+    picked: list[int] = []
+    start = 0
+    for left in range(k, 0, -1):
+        for item in range(start, n):
+            block = math.comb(n - item - 1, left - 1)  # subsets that take ``item`` next
+            if index < block:
+                picked.append(item)
+                start = item + 1
+                break
+            index -= block
+    return tuple(picked)

@@ -131,8 +131,9 @@ SCHEMA: dict[str, dict[str, Key]] = {
         "mode": Key(
             "str",
             "random",
-            "'fixed' (the spots listed in free) or 'random'.",
-            choices=("fixed", "random"),
+            "'fixed' (the spots listed in free), 'random', or 'exhaustive' (seed i is the i-th"
+            " set of free_count free spots: seeds 0..C(N, k)-1 run every one once).",
+            choices=("fixed", "random", "exhaustive"),
         ),
         "free": Key(
             "list[str]",
@@ -140,7 +141,7 @@ SCHEMA: dict[str, dict[str, Key]] = {
             "fixed: free spots, as spot ids ('r2c3u') or node ids"
             " (one free spot there; list a node twice for two).",
         ),
-        "free_count": Key("int", None, "random: number of free spots.", minimum=0),
+        "free_count": Key("int", None, "random, exhaustive: number of free spots.", minimum=0),
         "free_fraction": Key(
             "float", None, "random: fraction of spots free.", minimum=0, maximum=1
         ),
@@ -546,7 +547,7 @@ def _occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
                 source,
                 "occupancy",
                 "free",
-                "no list with mode = 'random' (set mode = 'fixed' to list the free spots)",
+                f"no list with mode = {spec.mode!r} (set mode = 'fixed' to list the free spots)",
                 list(spec.free),
             )
         if spec.free_count is not None and spec.free_fraction is not None:
@@ -562,9 +563,37 @@ def _occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
                 f"at most {lot.n_spots} (the spots the lot holds)",
                 spec.free_count,
             )
-        if spec.free_count is None and spec.free_fraction is None:
+        if spec.mode == "exhaustive":
+            _check_exhaustive(source, spec, lot)
+        elif spec.free_count is None and spec.free_fraction is None:
             spec = OccupancySpec("random", (), None, 0.2)
     return spec
+
+
+def _check_exhaustive(source: str, spec: OccupancySpec, lot: Lot) -> None:
+    """Exhaustive mode: a free_count, and no more arrangements than the stated limit."""
+    import math
+
+    from parksim.occupancy import MAX_ARRANGEMENTS
+
+    if spec.free_count is None:
+        raise _fail(
+            source,
+            "occupancy",
+            "free_count",
+            "a count with mode = 'exhaustive' (free_fraction is for mode = 'random')",
+            _Shown("nothing"),
+        )
+    count = math.comb(lot.n_spots, spec.free_count)
+    if count > MAX_ARRANGEMENTS:
+        raise _fail(
+            source,
+            "occupancy",
+            "free_count",
+            f"at most {MAX_ARRANGEMENTS:,} arrangements with mode = 'exhaustive'"
+            f" (C({lot.n_spots}, {spec.free_count}) = {count:,})",
+            spec.free_count,
+        )
 
 
 def resolve_free_spots(

@@ -184,6 +184,8 @@ def plan_sweep(
     except ValueError as err:
         raise PlanError(f"--seeds: {err}") from None
     own = occupancies is None and not spec.occupancy
+    if own and scenario.occupancy.mode == "exhaustive":
+        seed_list = _exhaustive_seeds(scenario, seeds, seed_list)
     if own:
         occ = (realised_occupancy(scenario),)
     else:
@@ -210,6 +212,22 @@ def plan_sweep(
         batch_size=batch_size,
         own_occupancy=own,
     )
+
+
+def _exhaustive_seeds(scenario: Scenario, given: str | None, seed_list: list[int]) -> list[int]:
+    """Exhaustive occupancy: every arrangement unless seeds are given; none beyond the last."""
+    from parksim.occupancy import arrangement_count
+
+    count = arrangement_count(scenario.lot(), scenario.occupancy)
+    if given is None and "seeds" not in scenario.raw.get("sweep", {}):
+        return list(range(count))
+    beyond = [s for s in seed_list if s >= count]
+    if beyond:
+        raise PlanError(
+            f"--seeds: occupancy mode 'exhaustive' has {count} arrangements (seeds"
+            f" 0..{count - 1}), got seed {beyond[0]}"
+        )
+    return seed_list
 
 
 __all__ = ["SOLVERS", "EpisodeKey", "EpisodeTask", "PlanError", "SweepPlan", "plan_sweep"]

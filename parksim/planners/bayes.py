@@ -30,9 +30,9 @@ Limits. The table has one entry per (aisle, side, driven subset) that can be rea
 grows as ``2^R`` with ``R`` aisles to drive: exact while ``2^R x R x C`` stays under
 :data:`MAX_WORK` = 60,000 (8 aisles of 27 columns, 10 of 5; the 300-spot default lot, 6 aisles,
 needs about 10,000 and is solved in full in about 0.2 s, then read from the table). The table
-holds one vector of ``N + 1`` floats per aisle node state, so memory grows the same way. Beyond it bayes falls
-back to the ``expected`` values (the average reply of one look-ahead per direction) and flags the
-decision ``approximate``, as secure does when it samples.
+holds one vector of ``N + 1`` floats per aisle node state, so memory grows the same way. Beyond
+it bayes falls back to the ``expected`` values (the average reply of one look-ahead per
+direction) and flags the decision ``approximate``, as secure does when it samples.
 """
 
 from __future__ import annotations
