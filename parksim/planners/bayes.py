@@ -156,9 +156,9 @@ class BayesTables:
             return found
         lot, costs = self.lot, self.costs
         row = lot.nodes[node].row
-        span = self._span(row, "L" if lot.nodes[prev].col < lot.nodes[node].col else "R")
+        eastward = lot.nodes[prev].col < lot.nodes[node].col
+        span = self._span(row, "L" if eastward else "R")
         start = span.index(node)
-        eastward = span[0] == lot.aisle_nodes(row)[0]
         entry_conn = lot.connector(row, "L" if eastward else "R")
         exit_conn = lot.connector(row, "R" if eastward else "L")
         prevs = [entry_conn, *span[:-1]]
@@ -197,14 +197,11 @@ class BayesTables:
             return go_on
         park = self.costs.park_cost(here)
         prob = _reveal(unseen, places, self.n)
-        out = np.zeros(self.n + 1)
-        for j in range(places + 1):
+        out = prob[0] * np.where(prob[0] > 0, go_on, 0.0)
+        for j in range(1, places + 1):
             # going on after j free here leaves f - j free: shift the vector by j
-            shifted = np.full(self.n + 1, INF)
-            shifted[j:] = go_on[: self.n + 1 - j]
-            choice = np.minimum(park, shifted) if j else shifted
-            p = prob[j]
-            out += np.where(p > 0, p * np.where(p > 0, choice, 0.0), 0.0)
+            choice = np.concatenate((np.full(j, park), np.minimum(park, go_on[:-j])))
+            out += prob[j] * choice
         return out
 
 
