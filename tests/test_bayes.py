@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -147,3 +148,40 @@ def test_with_nothing_left_it_heads_for_a_passed_spot_on_a_new_lap():
     assert not decision.park and decision.next == "r2c1"
     # finish the lap through aisle 1, come back down the right connector into aisle 2
     assert math.isfinite(decision.values["r2c1"])
+
+
+def test_beyond_the_exact_limit_it_says_it_approximates():
+    from parksim.planners.bayes import MAX_WORK, exact_work
+
+    scenario = parse_scenario({"layout": {"rows": 12, "columns": 5}}, "<test>")
+    ctx = scenario.context()
+    knowledge = Knowledge.at_entrance(20)
+    assert exact_work(ctx.lot, knowledge) > MAX_WORK
+    decision = make_planner("bayes", ctx).decide(knowledge, np.random.default_rng(0))
+    assert decision.approximate and decision.next == "r12c5"
+
+
+def test_parksim_decide_prints_bayes_values():
+    import json
+    import subprocess
+    import sys
+
+    state = {
+        "scenario": "scenarios/paper_iva.toml",
+        "strategy": "bayes",
+        "path": ["entrance", "r3c8"],
+        "seen": {},
+        "counter": 3,
+    }
+    out = subprocess.run(
+        [sys.executable, "-m", "parksim.cli", "decide", "-"],
+        input=json.dumps(state),
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=Path(__file__).resolve().parents[1],
+    )
+    answer = json.loads(out.stdout)
+    assert set(answer["values"]) == {"r2c8", "r3c7"}
+    assert answer["next"] == min(answer["values"], key=answer["values"].get)
+    assert answer["park_cost"] is None and answer["approximate"] is False
