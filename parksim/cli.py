@@ -11,12 +11,12 @@ import json
 import os
 import sys
 from collections.abc import Callable, Sequence
-from pathlib import Path
 
 from parksim import __version__
 from parksim.errors import InputError
 
 EXIT_BAD_INPUT = 2
+EXIT_EPISODE_ERROR = 1  # parksim run: the episode's outcome is error (see its error line)
 
 
 class BadInput(InputError):
@@ -86,14 +86,27 @@ def cmd_run(args: argparse.Namespace) -> int:
     from parksim.episode import run_episode
     from parksim.planners import SOLVERS
     from parksim.planners.actions import ActionSpaceTooLarge
+    from parksim.safety import MAX_SEED, UnsafeInput, check_display, check_plot_path
     from parksim.scenario import load_scenario
 
-    if args.seed < 0:
-        raise BadInput(f"--seed: expected a whole number >= 0, got {args.seed}")
+    if not 0 <= args.seed <= MAX_SEED:
+        bound = ">= 0" if args.seed < 0 else "below 2**63"
+        raise BadInput(f"--seed: expected a whole number {bound}, got {args.seed}")
+    try:  # before the episode runs: a path that cannot be written must not cost a run
+        plot_path = check_plot_path(args.plot) if args.plot is not None else None
+        if getattr(args, "gui", False):
+            check_display()
+    except UnsafeInput as err:
+        raise BadInput(str(err)) from None
     if args.solver is not None and args.solver not in SOLVERS:
         raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
     _check_run_strategy(args, scenario)
+    if args.backend == "sumo":
+        from parksim.saturation import scenario_warnings
+
+        for line in scenario_warnings(scenario):
+            print(f"parksim: warning: {line}", file=sys.stderr)
     options: dict = {"gui": True} if getattr(args, "gui", False) else {}
     if args.trace:
         options["on_decision"] = _tracer(args, scenario)
@@ -104,30 +117,29 @@ def cmd_run(args: argparse.Namespace) -> int:
     except ActionSpaceTooLarge as err:
         where = "--solver" if args.solver else f"{scenario.source}: planner.solver"
         raise BadInput(f"{where}: 'enumerate' cannot run this lot: {err}") from None
-    if args.plot:
+    if plot_path is not None:
         from parksim.plot import plot_episode
 
-        plot_episode(scenario, record, args.plot)
+        plot_path = plot_episode(scenario, record, plot_path)
     if args.json:
         print(json.dumps(record.to_json(), indent=2))
     else:
         print(_summary(record))
-        if args.plot:
-            print(f"picture    {args.plot}")
-    return 0
+        if plot_path is not None:
+            print(f"picture    {plot_path}")
+    # an episode that ended in error is not bad input (exit 2) but a failed run
+    return EXIT_EPISODE_ERROR if record.outcome == "error" else 0
 
 
 # --- decide ------------------------------------------------------------------------------
 def cmd_decide(args: argparse.Namespace) -> int:
+    from parksim.safety import UnsafeInput, read_state_text
     from parksim.state import decide_from_json
 
-    if args.state == "-":
-        text, source = sys.stdin.read(), "<stdin>"
-    else:
-        path = Path(args.state)
-        if not path.is_file():
-            raise BadInput(f"{path}: no such state file")
-        text, source = path.read_text(encoding="utf-8"), str(path)
+    try:
+        text, source = read_state_text(args.state)
+    except UnsafeInput as err:
+        raise BadInput(str(err)) from None
     print(json.dumps(decide_from_json(text, source), indent=2))
     return 0
 

@@ -10,8 +10,7 @@ import difflib
 import hashlib
 import math
 import re
-import tomllib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -22,6 +21,7 @@ from parksim.errors import InputError
 from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, node_id
 from parksim.planners import SOLVERS, PlannerSettings, strategy_names
 from parksim.planners.base import PlanContext
+from parksim.safety import UnsafeInput, bounded_seeds, check_name, decode_text, load_toml
 
 # Bounds that keep a lot buildable in well under a second (100 x 1000 nodes takes about 0.6 s).
 MAX_ROWS = 100
@@ -51,7 +51,7 @@ class Key:
             "str": "a string",
             "bool": "true or false",
             "list[str]": "a list of strings",
-            "list[float]": "a non-empty list of numbers",
+            "list[float]": "a list of numbers",
             "point": "a node id, a corner or [x, y]",
             "table": "a table",
         }[self.kind]
@@ -183,6 +183,13 @@ SCHEMA: dict[str, dict[str, Key]] = {
             minimum=0,
             positive=True,
         ),
+        "wall_limit_s": Key(
+            "float",
+            600.0,
+            "Sweeps: wall-clock seconds an episode may take before it is stopped and recorded"
+            " as an error row (a hung planner or simulation); 0: no limit.",
+            minimum=0,
+        ),
     },
     "traffic": {
         "arrivals_per_hour": Key(
@@ -253,6 +260,7 @@ class EpisodeSettings:
     max_cycles: int = 5000
     patience_s: float = 120.0
     speed_mps: float = 4.0
+    wall_limit_s: float = 600.0  # sweeps: a longer episode becomes an error row
 
 
 @dataclass(frozen=True)
@@ -387,8 +395,8 @@ def _check(source: str, section: str, key: str, spec: Key, value: Any) -> Any:
         ):
             raise fail()
         return tuple(value)
-    if kind == "list[float]":
-        if not isinstance(value, list) or not value:
+    if kind == "list[float]":  # may be empty (sweep.occupancy: the scenario's own)
+        if not isinstance(value, list):
             raise fail()
         return tuple(float(number(v, False)) for v in value)
     if kind == "point":
@@ -601,7 +609,7 @@ def resolve_free_spots(
 ) -> frozenset[str]:
     """Spot ids of a fixed occupancy; a node id names its next spot not yet listed."""
     spots = {s.id for s in lot.spots}
-    chosen: list[str] = []
+    chosen: dict[str, None] = {}  # insertion-ordered set: O(1) membership, O(n) load
     listed: dict[str, int] = {}
     for item in free:
         listed[item] = listed.get(item, 0) + 1
@@ -616,7 +624,7 @@ def resolve_free_spots(
                         f"it {listed[item]} times" if listed[item] > 1 else "it again via its node"
                     ),
                 )
-            chosen.append(item)
+            chosen[item] = None
         elif item in lot.nodes and lot.nodes[item].kind == "spot" and lot.capacity(item) > 0:
             left = [f"{item}{s}" for s in lot.nodes[item].sides if f"{item}{s}" not in chosen]
             if not left:
@@ -628,7 +636,7 @@ def resolve_free_spots(
                     " with its spot ids listed)",
                     _Shown(f"it {listed[item]} times"),
                 )
-            chosen.append(left[0])
+            chosen[left[0]] = None
         else:
             first = lot.spot_nodes[0]
             raise _fail(
@@ -690,6 +698,11 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
         raise ScenarioError(f"{source}: sweep.seeds: {err}") from None
     if not digest:
         digest = hashlib.sha256(repr(sorted(_flatten(data))).encode()).hexdigest()
+    if top["name"] is not None:  # it becomes a folder name (sumo_nets/NAME): a plain name
+        try:
+            check_name(top["name"])
+        except UnsafeInput as err:
+            raise ScenarioError(f"{source}: name: {err}") from None
     return Scenario(
         name=top["name"] or Path(source).stem,
         source=source,
@@ -734,33 +747,32 @@ def load_scenario(path: str | Path) -> Scenario:
     except OSError as err:
         raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
     try:
-        data = tomllib.loads(content.decode("utf-8"))
-    except UnicodeDecodeError:
-        raise ScenarioError(f"{path}: not UTF-8 text") from None
-    except tomllib.TOMLDecodeError as err:
-        raise ScenarioError(f"{path}: malformed TOML: {err}") from None
+        data = load_toml(decode_text(content, str(path)), str(path))
+    except UnsafeInput as err:  # not UTF-8, malformed, nested too deeply, huge integers
+        raise ScenarioError(str(err)) from None
     return parse_scenario(data, str(path), hashlib.sha256(content).hexdigest())
 
 
-def parse_seeds(text: str | int) -> list[int]:
-    """'A..B' (inclusive), 'N' (0..N-1), or 'a,b,c'."""
+def parse_seeds(text: str | int) -> Sequence[int]:
+    """'A..B' (inclusive), 'N' (0..N-1), or 'a,b,c': a lazy range, bounded (see
+    :func:`parksim.safety.bounded_seeds`), so a huge range costs nothing to check."""
     if isinstance(text, int) and not isinstance(text, bool):
         if text < 1:
             raise ValueError(f"expected a positive count, got {text}")
-        return list(range(text))
+        return bounded_seeds(range(text), text)
     text = str(text).strip()
-    if m := re.fullmatch(r"(\d+)\s*\.\.\s*(\d+)", text):
+    if m := re.fullmatch(r"(\d{1,40})\s*\.\.\s*(\d{1,40})", text):
         a, b = int(m[1]), int(m[2])
         if b < a:
             raise ValueError(f"expected A..B with A <= B, got {text!r}")
-        return list(range(a, b + 1))
-    if re.fullmatch(r"\d+", text):
+        return bounded_seeds(range(a, b + 1), text)
+    if re.fullmatch(r"\d{1,40}", text):
         n = int(text)
         if n < 1:
             raise ValueError(f"expected a positive count, got {text!r}")
-        return list(range(n))
-    if re.fullmatch(r"\d+(\s*,\s*\d+)*", text):
-        return [int(s) for s in text.split(",")]
+        return bounded_seeds(range(n), text)
+    if re.fullmatch(r"\d{1,40}(\s*,\s*\d{1,40})*", text):
+        return bounded_seeds([int(s) for s in text.split(",")], text)
     raise ValueError(f"expected 'A..B', a count 'N' or 'a,b,c', got {text!r}")
 
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -15,6 +14,7 @@ from parksim.occupancy import PLANNER_STREAM, stream
 from parksim.planners import SOLVERS, make_planner, strategies
 from parksim.planners.actions import ActionSpaceTooLarge
 from parksim.planners.base import directions
+from parksim.safety import MAX_SEED, UnsafeInput, load_json
 from parksim.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
 
 STATE_KEYS = {
@@ -201,9 +201,9 @@ def _scenario_path(name: str, source: str) -> Path:
 def decide_from_json(text: str, source: str = "<state>") -> dict:
     """Answer one decision for a JSON state; returns the JSON-ready answer."""
     try:
-        state = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise StateError(f"{source}: malformed JSON: {err}") from None
+        state = load_json(text, source)
+    except UnsafeInput as err:  # malformed, nested too deeply, huge integers
+        raise StateError(str(err)) from None
     if not isinstance(state, dict):
         raise StateError(f"{source}: expected a JSON object, got {type(state).__name__}")
     unknown = sorted(set(state) - STATE_KEYS)
@@ -228,8 +228,9 @@ def decide_from_json(text: str, source: str = "<state>") -> dict:
     if not isinstance(solver, str) or solver not in SOLVERS:
         raise _fail(source, "solver", f"expected one of {', '.join(SOLVERS)}, got {solver!r}")
     seed = state.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise _fail(source, "seed", f"expected a whole number >= 0, got {seed!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        bound = "below 2**63" if isinstance(seed, int) and seed > 0 else ">= 0"
+        raise _fail(source, "seed", f"expected a whole number {bound}, got {seed!r}")
     ctx = scenario.context(solver)
     knowledge = knowledge_from_state(ctx.lot, state, source)
     planner = make_planner(strategy, ctx)

@@ -12,9 +12,10 @@ from parksim.episode import BACKENDS
 def _plan(args: argparse.Namespace):
     from parksim.cli import BadInput
     from parksim.experiments.plan import PlanError, plan_sweep
+    from parksim.experiments.preflight import check_plan
 
     try:
-        return plan_sweep(
+        plan = plan_sweep(
             args.scenario,
             strategies=args.strategies,
             seeds=args.seeds,
@@ -25,6 +26,8 @@ def _plan(args: argparse.Namespace):
             solver=args.solver,
             batch_size=args.batch,
         )
+        check_plan(plan)
+        return plan
     except PlanError as err:
         raise BadInput(str(err)) from None
 
@@ -32,7 +35,9 @@ def _plan(args: argparse.Namespace):
 def cmd_sweep(args: argparse.Namespace) -> int:
     from parksim.cli import BadInput
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
-    from parksim.experiments.store import ResultsError
+    from parksim.experiments.outputs import check_sweep_outputs
+    from parksim.experiments.preflight import EXIT_FAILED, check_sweep_args
+    from parksim.experiments.store import ResultsError, ResultsWriteFailed
     from parksim.experiments.summary import format_table, write_summary
     from parksim.experiments.sweep import run_sweep
 
@@ -40,9 +45,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise BadInput("--resume and --overwrite: choose one")
     if args.retry_errors and not args.resume:
         raise BadInput("--retry-errors: only with --resume")
+    check_sweep_args(args)
     plan = _plan(args)
     print(plan.describe(), file=sys.stderr)
     try:
+        check_sweep_outputs(args.out, args.resume, args.overwrite, plots=not args.no_plot)
         report = run_sweep(
             plan,
             args.out,
@@ -50,6 +57,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             overwrite=args.overwrite,
             retry_errors=args.retry_errors,
         )
+    except ResultsWriteFailed as err:  # the machine's fault, not the input's: exit 1
+        print(f"parksim: error: {err}", file=sys.stderr)
+        return EXIT_FAILED
     except ResultsError as err:
         raise BadInput(str(err)) from None
     except ClusterUnavailable as err:
@@ -83,24 +93,31 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         + (f", {report.errors} errors (see the error column)" if report.errors else ""),
         file=sys.stderr,
     )
-    summary_path, table = write_summary(args.out)
-    print(format_table(table))
-    written = [Path(args.out), summary_path]
-    if not args.no_plot:
-        from parksim.experiments.plots import plot_results
+    try:
+        summary_path, table = write_summary(args.out)
+        print(format_table(table))
+        written = [Path(args.out), summary_path]
+        if not args.no_plot:
+            from parksim.experiments.plots import plot_results
 
-        written += plot_results(args.out)
+            written += plot_results(args.out)
+    except ResultsError as err:
+        print(f"parksim: error: {err}", file=sys.stderr)
+        return EXIT_FAILED
     print("wrote " + ", ".join(str(p) for p in written))
     return 0
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
     from parksim.cli import BadInput
+    from parksim.experiments.outputs import check_plot_outputs
     from parksim.experiments.plots import plot_results
-    from parksim.experiments.store import ResultsError
+    from parksim.experiments.store import ResultsError, read_results
     from parksim.experiments.summary import format_table, write_summary
 
     try:
+        read_results(args.results)
+        check_plot_outputs(args.results)
         paths = plot_results(args.results)
         summary_path, table = write_summary(args.results)
     except ResultsError as err:

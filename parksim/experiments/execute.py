@@ -57,6 +57,14 @@ def connect_dask(address: str):
     """A client of the scheduler at ``address`` with at least one worker, or ClusterUnavailable."""
     from distributed import Client
 
+    from parksim.experiments.scheduler_probe import ProbeFailed, probe_scheduler
+
+    try:  # a bounded handshake first: Client() can wait for minutes on what is not Dask
+        probe_scheduler(address, DASK_CONNECT_TIMEOUT_S)
+    except ProbeFailed as err:
+        raise ClusterUnavailable(
+            f"--scheduler {address}: the Dask scheduler does not answer ({err})"
+        ) from None
     try:
         client = Client(address, set_as_default=False, timeout=DASK_CONNECT_TIMEOUT_S)
     except Exception as err:  # refused, unreachable, timed out, not a scheduler

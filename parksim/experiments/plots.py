@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from parksim.experiments.store import read_results  # noqa: E402
+from parksim.experiments.store import ResultsError, read_results  # noqa: E402
 from parksim.experiments.summary import summarise  # noqa: E402
 
 
@@ -138,7 +138,13 @@ def plot_results(results: str | Path) -> list[Path]:
     paths = plot_paths(results)
     if frame.empty:
         return []
-    return [
-        plot_distributions(frame, paths["distributions"]),
-        plot_occupancy(frame, paths["occupancy"]),
-    ]
+    try:
+        return [
+            plot_distributions(frame, paths["distributions"]),
+            plot_occupancy(frame, paths["occupancy"]),
+        ]
+    except OSError as err:  # a folder there, no room, no permission
+        plt.close("all")
+        raise ResultsError(
+            f"{results}: cannot write its pictures ({err.strerror or err})"
+        ) from None

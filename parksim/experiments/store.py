@@ -8,6 +8,7 @@ worst followed by one partial line, which resuming drops. Rows are keyed by
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import math
@@ -44,6 +45,54 @@ _I = {name: i for i, name in enumerate(COLUMNS)}
 
 class ResultsError(InputError):
     """A results file that cannot be used as asked (the message says why)."""
+
+
+class ResultsBusy(ResultsError):
+    """Another sweep holds the results file's lock."""
+
+
+class ResultsWriteFailed(ResultsError):
+    """The disk refused a write (full, over quota, file too large): the rows before it stay."""
+
+
+def is_sweep_csv(path: str | Path) -> bool:
+    """Whether the file's first line is a parksim sweep header (of this or another version)."""
+    with open(path, "rb") as f:
+        first = f.read(8192).split(b"\n", 1)[0]
+    return first.startswith(b"scenario,backend,strategy,") and b",scenario_hash" in first
+
+
+def lock_path(path: str | Path) -> Path:
+    """The lock a sweep holds while it writes ``path`` (a hidden file beside it)."""
+    path = Path(path)
+    return path.with_name("." + path.name + ".lock")
+
+
+def acquire_lock(path: str | Path):
+    """Hold the results file's lock (released by ``.release()``), or ResultsBusy at once.
+
+    An OS lock (flock), so a killed sweep never leaves it held.
+    """
+    from filelock import FileLock, Timeout
+
+    # create it first: a folder that takes no file is an OSError here, not "busy" below
+    os.close(os.open(lock_path(path), os.O_RDWR | os.O_CREAT, 0o644))
+    lock = FileLock(str(lock_path(path)), timeout=0)
+    try:
+        lock.acquire()
+    except Timeout:
+        raise ResultsBusy(
+            f"{path}: another sweep is writing it (it holds {lock_path(path).name}); wait for"
+            " it to finish, or choose another --out"
+        ) from None
+    return lock
+
+
+def write_failed(path: Path, err: OSError, rows_kept: str = "") -> ResultsWriteFailed:
+    return ResultsWriteFailed(
+        f"{path}: the disk refused the write ({err.strerror or err}){rows_kept}; free some"
+        " space, then add --resume to complete it"
+    )
 
 
 def format_value(value) -> str:
@@ -141,20 +190,26 @@ class ResultsFile:
         self.dropped_partial = 0  # bytes of a trailing partial line dropped on resume
         self.dropped_errors = 0  # error rows dropped on resume (retry_errors)
         self._fd = -1
+        self._lock = None
         if self.path.is_dir():
             raise ResultsError(
                 f"{self.path}: is a directory; --out names the CSV file to write, e.g."
                 f" {self.path / 'sweep.csv'}"
             )
         try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._lock = acquire_lock(self.path)
             self._open(resume, overwrite)
         except OSError as err:  # under a regular file, not writable, no space, ...
+            self.close()
             raise ResultsError(
                 f"{self.path}: cannot write the results there ({err.strerror or err})"
             ) from None
+        except BaseException:
+            self.close()
+            raise
 
     def _open(self, resume: bool, overwrite: bool) -> None:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         # a file holding only the header (a sweep stopped before its first row) counts as empty
         exists = self.path.exists() and self.path.stat().st_size > 0
         if exists and self.path.stat().st_size == len(HEADER):
@@ -163,6 +218,11 @@ class ResultsFile:
             raise ResultsError(
                 f"{self.path}: already exists; add --resume to complete it, or --overwrite to"
                 " start again"
+            )
+        if exists and overwrite and not is_sweep_csv(self.path):
+            raise ResultsError(
+                f"{self.path}: exists and is not a parksim sweep CSV: --overwrite replaces only"
+                " a sweep's own CSV (move it away, or choose another --out)"
             )
         if exists and resume:
             self._load()
@@ -236,18 +296,31 @@ class ResultsFile:
             return 0
         data = "".join(row_line(r) for r in rows).encode("utf-8")
         view = memoryview(data)
-        while view:  # a regular file takes it all at once; loop only for a short write
-            written = os.write(self._fd, view)
-            view = view[written:]
-        os.fsync(self._fd)
+        before = os.fstat(self._fd).st_size
+        try:
+            while view:  # a regular file takes it all at once; loop only for a short write
+                written = os.write(self._fd, view)
+                view = view[written:]
+            os.fsync(self._fd)
+        except OSError as err:  # full disk, quota, file size limit: keep whole lines only
+            with contextlib.suppress(OSError):
+                os.ftruncate(self._fd, before)
+            raise write_failed(self.path, err, "; every row before it is kept") from None
         for r in rows:
             self.keys.add(line_key([format_value(r[c]) for c in COLUMNS]))
         return len(rows)
+
+    def sort(self, strategy_order: Sequence[str] = ()) -> None:
+        """Sort the finished CSV (under the lock, so no other sweep sees it half done)."""
+        sort_results(self.path, strategy_order)
 
     def close(self) -> None:
         if self._fd >= 0:
             os.close(self._fd)
             self._fd = -1
+        if self._lock is not None:
+            self._lock.release()
+            self._lock = None
 
     def __enter__(self) -> ResultsFile:
         return self
@@ -259,10 +332,15 @@ class ResultsFile:
 def _replace(path: Path, data: bytes) -> None:
     """Rewrite a file atomically: a kill leaves the old file or the new one, never a mix."""
     tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+    except OSError as err:  # e.g. no room for the copy: the old file stays as it was
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise write_failed(path, err, " while rewriting it (it is unchanged)") from None
     os.replace(tmp, path)
 
 
@@ -295,6 +373,25 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
     _replace(path, (header + "".join(body)).encode("utf-8"))
 
 
+NUMERIC_COLUMNS = tuple(c for c in COLUMNS if c not in STRING_COLUMNS and c != "approximate")
+
+
+def _numbers(path: Path, frame: pd.DataFrame, column: str) -> pd.Series:
+    """A numeric column as numbers: empty (or 'nan') is missing, any other text is refused."""
+    values = frame[column]
+    if pd.api.types.is_numeric_dtype(values):
+        return values
+    numbers = pd.to_numeric(values, errors="coerce")
+    text = values.astype(str).str.strip().str.lower()
+    bad = numbers.isna() & values.notna() & (text != "nan")
+    if bad.any():
+        row = int(bad.to_numpy().argmax())
+        raise ResultsError(
+            f"{path}:{row + 2}: {column}: expected a number, got {values.iloc[row]!r}"
+        )
+    return numbers
+
+
 def read_results(path: str | Path) -> pd.DataFrame:
     """A sweep CSV as a DataFrame: text columns as strings ('' when empty), the rest numbers."""
     path = Path(path)
@@ -314,6 +411,8 @@ def read_results(path: str | Path) -> pd.DataFrame:
     missing = [c for c in COLUMNS if c not in frame.columns]
     if missing:
         raise ResultsError(f"{path}: not a parksim sweep CSV (missing {', '.join(missing)})")
+    for column in NUMERIC_COLUMNS:
+        frame[column] = _numbers(path, frame, column)
     if frame["approximate"].dtype != bool:
         frame["approximate"] = frame["approximate"].astype(str).eq("True")
     return frame

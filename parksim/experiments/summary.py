@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from parksim.experiments.store import read_results
+from parksim.experiments.store import ResultsError, read_results
 
 BASELINE = "prudent"
 METRICS = ("cost", "regret", "drive_m", "walk_m", "search_time_s")
@@ -102,7 +102,10 @@ def summary_path(results: str | Path) -> Path:
 def write_summary(results: str | Path) -> tuple[Path, pd.DataFrame]:
     table = summarise(read_results(results))
     path = summary_path(results)
-    table.to_csv(path, index=False, float_format="%.6g")
+    try:
+        table.to_csv(path, index=False, float_format="%.6g")
+    except OSError as err:  # a folder there, no room, no permission
+        raise ResultsError(f"{path}: cannot write the summary ({err.strerror or err})") from None
     return path, table
 
 

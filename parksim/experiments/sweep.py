@@ -20,7 +20,7 @@ from tqdm import tqdm
 
 from parksim.experiments.execute import connect_dask, execute
 from parksim.experiments.plan import SweepPlan
-from parksim.experiments.store import ResultsFile, sort_results
+from parksim.experiments.store import ResultsFile
 from parksim.experiments.worker import EpisodeFn
 
 
@@ -119,6 +119,6 @@ def _run(plan, out, resume, overwrite, retry_errors, progress, episode_fn, clien
                         bar.set_postfix(errors=report.errors, refresh=False)
         finally:
             report.elapsed_s = time.perf_counter() - start
-    sort_results(out, plan.strategies)
+        results.sort(plan.strategies)
     report.elapsed_s = time.perf_counter() - start
     return report

@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from parksim import __version__
+from parksim.experiments.deadline import wall_clock_limit
 from parksim.experiments.plan import EpisodeTask, key_solver, occupancy_key
 from parksim.occupancy import free_spot_count
 from parksim.record import EpisodeResult
@@ -108,13 +109,14 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
     if episode_fn is None:
         from parksim.episode import run_episode as episode_fn
     try:
-        result = episode_fn(
-            sized(scenario, task.occupancy, job.own_occupancy),
-            task.strategy,
-            int(task.seed),
-            job.backend,
-            job.solver_override,
-        )
+        with wall_clock_limit(scenario.episode.wall_limit_s):
+            result = episode_fn(
+                sized(scenario, task.occupancy, job.own_occupancy),
+                task.strategy,
+                int(task.seed),
+                job.backend,
+                job.solver_override,
+            )
         if (result.strategy, int(result.seed), result.backend) != (
             task.strategy,
             int(task.seed),

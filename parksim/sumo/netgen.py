@@ -442,14 +442,22 @@ def net_for(scenario) -> NetFiles:
 def build_all(
     scenarios_dir: str | Path = SCENARIOS_DIR, out_root: str | Path = NETS_DIR
 ) -> list[NetFiles]:
-    """Regenerate the network of every scenario in ``scenarios_dir`` under ``out_root``."""
-    from parksim.scenario import load_scenario
+    """Regenerate the network of every scenario in ``scenarios_dir`` under ``out_root``.
+
+    Each net is built in a temporary folder inside ``out_root`` and renamed into place, so a
+    failed build leaves the old net; nothing outside ``out_root`` is touched.
+    """
+    from parksim.safety import scenario_folders, swap_into_place
 
     built = []
-    for path in sorted(Path(scenarios_dir).glob("*.toml")):
-        scenario = load_scenario(path)
-        target = Path(out_root) / scenario.name
-        if target.exists():
-            shutil.rmtree(target)
-        built.append(build_net(scenario.lot(), target, scenario.name))
+    for scenario, target in scenario_folders(scenarios_dir, out_root):
+        staging = Path(tempfile.mkdtemp(prefix=f".{scenario.name}.building-", dir=out_root))
+        staging.chmod(0o755)  # mkdtemp's folders are private; a net folder is not
+        try:
+            build_net(scenario.lot(), staging, scenario.name)
+        except BaseException:
+            shutil.rmtree(staging, ignore_errors=True)
+            raise
+        swap_into_place(staging, target)
+        built.append(NetFiles(target, scenario.name))
     return built

@@ -1,0 +1,87 @@
+"""Checks a sweep passes before anything runs: what would only fail (or mislead) hours later.
+
+- ``--scheduler ''`` is refused (it would silently run locally).
+- ``--workers`` is at most :func:`max_workers` (four per core: each worker is a process holding
+  its own lot and, on SUMO, a simulation; more only add memory and context switches).
+- The ``enumerate`` solver is refused when the first decision's action sets (at the entrance,
+  where they are largest) exceed the scenario's ``enumerate_max_*`` limits, as ``parksim run``
+  refuses it: otherwise every game row would be an error.
+- SUMO traffic settings that cannot be in equilibrium get a warning line on stderr
+  (:mod:`parksim.saturation`).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+import numpy as np
+
+from parksim.experiments.plan import GAME_STRATEGIES, PlanError, SweepPlan
+
+EXIT_FAILED = 1  # the run failed for a reason that is not the input's (full disk, ...)
+WORKERS_PER_CORE = 4
+
+
+def max_workers() -> int:
+    return WORKERS_PER_CORE * (os.cpu_count() or 1)
+
+
+def check_sweep_args(args) -> None:
+    from parksim.cli import BadInput
+
+    if args.scheduler is not None and not args.scheduler.strip():
+        raise BadInput("--scheduler: expected a scheduler address such as tcp://host:8786, got ''")
+    if args.strategies is not None and not [s for s in args.strategies.split(",") if s.strip()]:
+        raise BadInput(f"--strategies: expected at least one strategy, got {args.strategies!r}")
+
+
+def enumerate_refusal(plan: SweepPlan) -> str | None:
+    """Why the enumerate solver cannot run this sweep's first decisions, or None."""
+    from parksim.knowledge import Knowledge
+    from parksim.occupancy import free_spot_count
+    from parksim.planners.actions import count_lot_actions, count_vehicle_actions
+
+    if plan.solver != "enumerate" or not set(plan.strategies) & set(GAME_STRATEGIES):
+        return None
+    settings = plan.scenario.planner
+    for occupancy in plan.occupancies:
+        scenario = plan.scenario if plan.own_occupancy else plan.scenario.with_occupancy(occupancy)
+        lot = scenario.lot()
+        knowledge = Knowledge.at_entrance(free_spot_count(lot, scenario.occupancy))
+        actions = count_vehicle_actions(lot, knowledge)
+        if actions > settings.enumerate_max_actions:
+            return (
+                f"A_v has {actions} traversals at the entrance (limit"
+                f" {settings.enumerate_max_actions})"
+            )
+        capacity = np.array([lot.capacity(n) for n in lot.spot_nodes])
+        arrangements = count_lot_actions(capacity, knowledge.n_available(lot))
+        if arrangements > settings.enumerate_max_arrangements:
+            return (
+                f"A_p has {arrangements} arrangements at occupancy {occupancy:g} (limit"
+                f" {settings.enumerate_max_arrangements})"
+            )
+    return None
+
+
+def check_plan(plan: SweepPlan) -> None:
+    """Refuse (PlanError) what cannot work; warn on stderr about what will mislead."""
+    if not plan.scheduler and plan.workers > max_workers():
+        raise PlanError(
+            f"--workers: expected at most {max_workers()} ({WORKERS_PER_CORE} per core on this"
+            f" machine's {os.cpu_count()}), got {plan.workers}"
+        )
+    why = enumerate_refusal(plan)
+    if why:
+        raise PlanError(f"--solver enumerate cannot run this sweep: {why}; use exact or sampled")
+    if plan.backend == "sumo":
+        from parksim.saturation import scenario_warnings
+
+        seen = set()
+        for occupancy in plan.occupancies:
+            fraction = None if plan.own_occupancy else occupancy
+            for line in scenario_warnings(plan.scenario, fraction):
+                if line not in seen:
+                    seen.add(line)
+                    print(f"parksim: warning: {line}", file=sys.stderr)

@@ -1,0 +1,255 @@
+"""Guards against hostile or accidental input: names used as paths, text that is not UTF-8,
+parsers that recurse or overflow, and output paths that would replace someone else's file.
+
+Each check raises :class:`UnsafeInput` (a ``ValueError``) with one line naming the problem; the
+callers turn it into their own bad-input error.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import tomllib
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+# A scenario name becomes a folder (sumo_nets/NAME) and part of file names: a plain word, so
+# that it can never climb out of (or be) the folder it is put in.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}")
+NAME_RULE = (
+    "a plain name (letters, digits, '_', '-', '.', not starting with '.' or '-', at most 100"
+    " characters)"
+)
+
+# Seeds are below 2**63 (a row's seed column must read back as a 64-bit integer), and a sweep
+# takes at most MAX_SEEDS of them: with the default five strategies that is 500,000 episodes,
+# about 150 MB of CSV and, at some 500 graph episodes/s on one core, a day of work; the tasks'
+# list then holds well under 1 GB.
+MAX_SEED = 2**63 - 1
+MAX_SEEDS = 100_000
+
+
+class UnsafeInput(ValueError):
+    """Input that would be unsafe to use as given; the message says why."""
+
+
+def bounded_seeds(seeds: Sequence[int], text: object) -> Sequence[int]:
+    """``seeds`` (a range stays lazy) if there are at most MAX_SEEDS, each at most MAX_SEED."""
+    lazy = isinstance(seeds, range)
+    count = max(0, seeds.stop - seeds.start) if lazy else len(seeds)
+    if count > MAX_SEEDS:
+        raise UnsafeInput(
+            f"expected at most {MAX_SEEDS:,} seeds, got {count:,} ({text!r}); split the"
+            " sweep into several --out files"
+        )
+    largest = (seeds[-1] if lazy else max(seeds)) if count else 0
+    if largest > MAX_SEED:
+        raise UnsafeInput(f"expected seeds below 2**63, got {largest} ({text!r})")
+    return seeds
+
+
+def check_name(name: object) -> str:
+    """``name`` if it is a plain name (see :data:`NAME_RULE`), else UnsafeInput."""
+    if not isinstance(name, str) or not NAME_PATTERN.fullmatch(name):
+        raise UnsafeInput(f"expected {NAME_RULE}, got {name!r}")
+    return name
+
+
+def child_folder(root: str | Path, name: str) -> Path:
+    """``root / name`` for a plain ``name``, checked to lie directly inside ``root``."""
+    check_name(name)
+    root_path = Path(root).resolve()
+    target = (root_path / name).resolve()
+    if target.parent != root_path:
+        raise UnsafeInput(f"{name!r} leads outside {root}")
+    return root_path / name
+
+
+def scenario_folders(scenarios_dir: str | Path, out_root: str | Path) -> list[tuple[Any, Path]]:
+    """Every scenario of ``scenarios_dir`` with the folder its net goes to (``out_root/NAME``),
+    all checked before anything is built: a folder of scenarios, plain and distinct names."""
+    from parksim.scenario import ScenarioError, load_scenario
+
+    folder = Path(scenarios_dir)
+    if not folder.is_dir():
+        raise ScenarioError(f"{folder}: no such folder of scenario files (--scenarios)")
+    paths = sorted(folder.glob("*.toml"))
+    if not paths:
+        raise ScenarioError(f"{folder}: no scenario files (*.toml) in it (--scenarios)")
+    root = Path(out_root)
+    if root.exists() and not root.is_dir():
+        raise ScenarioError(f"{root}: is a file, expected the output folder (--out)")
+    root.mkdir(parents=True, exist_ok=True)
+    out: list[tuple[Any, Path]] = []
+    names: dict[str, Path] = {}
+    for path in paths:
+        scenario = load_scenario(path)
+        try:
+            target = child_folder(root, scenario.name)
+        except UnsafeInput as err:
+            raise ScenarioError(f"{path}: name: {err}") from None
+        if scenario.name in names:
+            raise ScenarioError(
+                f"{path}: name: expected a name of its own, got {scenario.name!r} as"
+                f" {names[scenario.name]} has"
+            )
+        names[scenario.name] = path
+        out.append((scenario, target))
+    return out
+
+
+def swap_into_place(staging: Path, target: Path) -> None:
+    """Rename the finished ``staging`` folder to ``target``; an old ``target`` (a sibling in the
+    same output folder) is moved aside first and removed only once the new one is in place."""
+    import shutil
+    import tempfile
+
+    if target.is_symlink() or (target.exists() and not target.is_dir()):
+        target.unlink()  # a link or a file is replaced, never followed
+    old = None
+    if target.exists():
+        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+        old.rmdir()
+        target.rename(old)
+    staging.rename(target)
+    if old is not None:
+        shutil.rmtree(old)
+
+
+def decode_text(data: bytes, source: str) -> str:
+    """UTF-8 text (a BOM is allowed), or UnsafeInput naming the encoding problem."""
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise UnsafeInput(f"{source}: not UTF-8 text (a UTF-16 mark; save it as UTF-8)")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        line = data[: err.start].count(b"\n") + 1
+        raise UnsafeInput(f"{source}: not UTF-8 text (line {line}: {err.reason})") from None
+
+
+def read_state_text(arg: str) -> tuple[str, str]:
+    """The text of a decision state (a file, or ``-`` for standard input) and its name."""
+    import sys
+
+    if arg == "-":
+        stream = sys.stdin
+        if stream is None or stream.closed:
+            raise UnsafeInput("<stdin>: standard input is closed; give a state file or pipe one in")
+        try:
+            data = stream.buffer.read() if hasattr(stream, "buffer") else stream.read()
+        except (OSError, ValueError) as err:
+            raise UnsafeInput(f"<stdin>: cannot read standard input ({err})") from None
+        if isinstance(data, str):
+            return data, "<stdin>"
+        return decode_text(data, "<stdin>"), "<stdin>"
+    path = Path(arg)
+    if path.is_dir():
+        raise UnsafeInput(f"{path}: is a directory, expected a state file (.json)")
+    if not path.is_file():
+        raise UnsafeInput(f"{path}: no such state file")
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise UnsafeInput(f"{path}: cannot read the state file ({err.strerror or err})") from None
+    return decode_text(data, str(path)), str(path)
+
+
+def _parse_failure(source: str, kind: str, err: BaseException) -> UnsafeInput:
+    if isinstance(err, RecursionError):
+        return UnsafeInput(f"{source}: malformed {kind}: nested too deeply")
+    text = str(err)
+    if "digits" in text and "int" in text.lower():
+        return UnsafeInput(f"{source}: malformed {kind}: an integer with too many digits")
+    return UnsafeInput(f"{source}: malformed {kind}: {text}")
+
+
+def load_toml(text: str, source: str) -> dict[str, Any]:
+    """tomllib.loads, with deep nesting and huge integers reported as UnsafeInput."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise _parse_failure(source, "TOML", err) from None
+    except (RecursionError, ValueError) as err:
+        raise _parse_failure(source, "TOML", err) from None
+
+
+def load_json(text: str, source: str) -> Any:
+    """json.loads, with deep nesting and huge integers reported as UnsafeInput."""
+    try:
+        return json.loads(text)
+    except (RecursionError, ValueError) as err:  # JSONDecodeError is a ValueError
+        raise _parse_failure(source, "JSON", err) from None
+
+
+# --- output files ------------------------------------------------------------------------
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def check_plot_path(text: str) -> Path:
+    """Where ``--plot`` will write, checked before anything runs: the file that will be
+    written (``out`` becomes ``out.png``), in a folder that exists or can be made."""
+    if not text or not text.strip():
+        raise UnsafeInput("--plot: expected a file name such as lot.png, got ''")
+    path = Path(text)
+    if not path.suffix:
+        path = path.with_suffix(".png")
+    if path.suffix.lower() not in PLOT_SUFFIXES:
+        raise UnsafeInput(
+            f"--plot: expected a file ending {', '.join(PLOT_SUFFIXES)}, got {text!r}"
+        )
+    check_writable_file(path, "--plot")
+    return path
+
+
+def check_writable_file(path: Path, what: str) -> None:
+    """A file path that is not a folder, in a folder that exists (or is made now) and takes a
+    new file: tried with a temporary file, so the refusal comes before any work is done."""
+    import tempfile
+
+    if path.is_dir():
+        raise UnsafeInput(f"{what}: {path} is a directory, expected a file name")
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise UnsafeInput(f"{what}: cannot write {path} ({parent} is a file, not a folder)")
+            break
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path.parent, prefix=".parksim-probe-"):
+            pass
+    except OSError as err:
+        raise UnsafeInput(f"{what}: cannot write {path} ({err.strerror or err})") from None
+
+
+X_CONNECT_TIMEOUT_S = 2.0
+
+
+def check_display(environ: dict[str, str] | None = None) -> None:
+    """``--gui``: an X server answers at ``$DISPLAY`` (within :data:`X_CONNECT_TIMEOUT_S`), so
+    sumo-gui is not left retrying for a minute before it fails."""
+    import os
+    import socket
+
+    env = os.environ if environ is None else environ
+    display = env.get("DISPLAY", "")
+    if not display:
+        raise UnsafeInput(
+            "--gui needs a display (DISPLAY is not set): run without --gui, or under xvfb-run"
+        )
+    match = re.fullmatch(r"(?P<host>[^:]*):(?P<number>\d+)(\.\d+)?", display)
+    if not match:
+        raise UnsafeInput(f"--gui: DISPLAY={display!r} is not an X display such as :0")
+    host, number = match["host"], int(match["number"])
+    try:
+        if host in ("", "unix"):
+            with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
+                sock.settimeout(X_CONNECT_TIMEOUT_S)
+                sock.connect(f"/tmp/.X11-unix/X{number}")
+        else:
+            socket.create_connection((host, 6000 + number), X_CONNECT_TIMEOUT_S).close()
+    except OSError as err:
+        raise UnsafeInput(
+            f"--gui: no X server answers at DISPLAY={display} ({err.strerror or err}): run"
+            " without --gui, or under xvfb-run"
+        ) from None
