@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from parksim.experiments.store import ResultsError, is_sweep_csv
+from parksim.experiments.store import ResultsError, acquire_lock, is_sweep_csv, lock_path
 
 SUMMARY_HEADER_START = b"backend,strategy,solver,occupancy,episodes,"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -75,6 +75,8 @@ def check_sweep_outputs(out: str | Path, resume: bool, overwrite: bool, plots: b
     """Before a sweep starts: every file it will write may be written."""
     check_out_name(out)
     path = Path(out)
+    if path.parent.is_dir() and lock_path(path).exists():  # a running sweep: say so first
+        acquire_lock(path).release()
     if overwrite and path.is_file() and path.stat().st_size and not is_sweep_csv(path):
         raise ResultsError(
             f"{path}: exists and is not a parksim sweep CSV: --overwrite replaces only a"

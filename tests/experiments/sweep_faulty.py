@@ -64,3 +64,23 @@ def unpicklable_row_in_one_episode(
     if strategy == CRASH_STRATEGY and seed == CRASH_SEED:
         result.parked_node = Unpicklable()
     return result
+
+
+def hang_in_two_episodes(scenario, strategy, seed, backend="graph", solver=None, **options):
+    """One episode blocks in a system call, another spins in Python: both never return."""
+    if strategy == CRASH_STRATEGY and seed == CRASH_SEED:
+        import time
+
+        time.sleep(3600)
+    if strategy == CRASH_STRATEGY and seed == CRASH_SEED + 1:
+        while True:
+            pass
+    return run_episode(scenario, strategy, seed, backend, solver, **options)
+
+
+def slower_episode(scenario, strategy, seed, backend="graph", solver=None, **options):
+    """A real episode that takes at least 100 ms: a sweep that lasts while another starts."""
+    import time
+
+    time.sleep(0.1)
+    return run_episode(scenario, strategy, seed, backend, solver, **options)
