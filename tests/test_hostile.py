@@ -1,0 +1,433 @@
+"""Hostile input through the command line, in-process: names used as paths, nesting, huge
+numbers, bad encodings, output paths, other people's files, and settings that cannot work.
+
+Each refusal is one line and exit 2 (``bad_input``), and it comes before any work is done.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import socket
+import threading
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from parksim.cli import EXIT_BAD_INPUT, EXIT_EPISODE_ERROR, main
+from parksim.safety import MAX_SEEDS, NAME_PATTERN, UnsafeInput, check_name, child_folder
+from parksim.scenario import load_scenario, parse_seeds
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER_IVA = str(ROOT / "scenarios" / "paper_iva.toml")
+LOT = "[layout]\nrows = 3\ncolumns = 8\n"
+ONCE = settings(
+    max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+
+
+def bad_input(capsys, argv: list[str]) -> str:
+    code = main(argv)
+    captured = capsys.readouterr()
+    assert code == EXIT_BAD_INPUT, captured
+    lines = captured.err.strip().splitlines()
+    assert lines and lines[-1].startswith("parksim: error: "), captured.err
+    assert "Traceback" not in captured.err
+    return lines[-1].removeprefix("parksim: error: ")
+
+
+def scenario_file(tmp_path: Path, text: str, name: str = "s.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+# --- names used as paths -----------------------------------------------------------------
+HOSTILE_NAMES = [
+    "../victim",
+    "..",
+    ".",
+    "/etc",
+    "a/b",
+    "",
+    " ",
+    ".hidden",
+    "-rf",
+    "a\x00b",
+    "x" * 101,
+]
+
+
+@pytest.mark.parametrize("name", HOSTILE_NAMES)
+def test_a_name_that_is_not_plain_is_refused_at_load(tmp_path, capsys, name):
+    path = scenario_file(tmp_path, f"name = {json.dumps(name)}\n" + LOT)
+    message = bad_input(capsys, ["run", str(path)])
+    assert message.startswith(f"{path}: name: expected a plain name")
+
+
+@given(name=st.text(max_size=30))
+@ONCE
+def test_a_name_is_accepted_exactly_when_it_stays_inside_its_folder(tmp_path, name):
+    try:
+        folder = child_folder(tmp_path, name)
+    except UnsafeInput:
+        assert not NAME_PATTERN.fullmatch(name)
+        return
+    assert NAME_PATTERN.fullmatch(name)
+    assert folder.parent == tmp_path.resolve() and folder.name == name
+    assert check_name(name) == name
+
+
+def test_build_nets_refuses_a_climbing_name_and_deletes_nothing(tmp_path, capsys):
+    victim = tmp_path / "victim"
+    victim.mkdir()
+    (victim / "precious.txt").write_text("keep me")
+    scenarios, out = tmp_path / "scenarios", tmp_path / "nets"
+    scenarios.mkdir()
+    scenario_file(scenarios, 'name = "../victim"\n' + LOT, "evil.toml")
+    message = bad_input(capsys, ["build-nets", "--scenarios", str(scenarios), "--out", str(out)])
+    assert "name: expected a plain name" in message
+    assert (victim / "precious.txt").read_text() == "keep me"
+
+
+def test_build_nets_swaps_a_net_into_place_and_touches_nothing_else(tmp_path, capsys):
+    scenarios, out = tmp_path / "scenarios", tmp_path / "nets"
+    scenarios.mkdir()
+    scenario_file(scenarios, 'name = "tiny"\n' + LOT, "tiny.toml")
+    (out / "tiny").mkdir(parents=True)
+    (out / "tiny" / "stale.txt").write_text("old build")
+    (out / "other").mkdir()
+    (out / "other" / "keep.txt").write_text("not ours")
+    assert main(["build-nets", "--scenarios", str(scenarios), "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert sorted(p.name for p in out.iterdir()) == ["other", "tiny"]  # no staging left
+    assert (out / "tiny" / "tiny.net.xml").is_file() and not (out / "tiny" / "stale.txt").exists()
+    assert (out / "other" / "keep.txt").read_text() == "not ours"
+
+
+@pytest.mark.parametrize("which", ["missing", "empty"])
+def test_build_nets_without_scenarios_is_refused(tmp_path, capsys, which):
+    folder = tmp_path / "scenarios"
+    if which == "empty":
+        folder.mkdir()
+    message = bad_input(capsys, ["build-nets", "--scenarios", str(folder), "--out", str(tmp_path)])
+    assert message.startswith(f"{folder}: no ")
+
+
+# --- seeds ----------------------------------------------------------------------------------
+@given(
+    spec=st.one_of(
+        st.integers(MAX_SEEDS + 1, 10**30).map(str),
+        st.tuples(st.integers(0, 10**25), st.integers(MAX_SEEDS, 10**30)).map(
+            lambda ab: f"{ab[0]}..{ab[0] + ab[1]}"
+        ),
+        st.integers(2**63, 10**30).map(lambda n: f"{n}..{n}"),
+        st.integers(2**63, 10**30).map(lambda n: f"1,{n}"),
+    )
+)
+@ONCE
+def test_huge_seed_specs_are_refused_without_building_them(capsys, spec):
+    message = bad_input(
+        capsys, ["sweep", PAPER_IVA, "--seeds", spec, "--out", "/nonexistent/x.csv"]
+    )
+    assert message.startswith("--seeds: expected ")
+    assert "at most 100,000 seeds" in message or "below 2**63" in message
+
+
+def test_seed_ranges_stay_lazy_in_a_scenario(tmp_path, capsys):
+    seeds = parse_seeds("5..99999")
+    assert isinstance(seeds, range) and len(seeds) == 99995
+    path = scenario_file(tmp_path, LOT + '[sweep]\nseeds = "0..99999"\n')
+    assert main(["run", str(path)]) == 0
+    capsys.readouterr()
+    huge = scenario_file(tmp_path, LOT + '[sweep]\nseeds = "0..99999999999"\n', "huge.toml")
+    assert "sweep.seeds: expected at most 100,000 seeds" in bad_input(capsys, ["run", str(huge)])
+
+
+def test_a_23_digit_seed_is_refused(capsys):
+    assert "--seed: expected a whole number below 2**63" in bad_input(
+        capsys, ["run", PAPER_IVA, "--seed", "1" * 23]
+    )
+
+
+# --- nesting, huge integers, encodings ------------------------------------------------------
+@given(depth=st.integers(1, 5000), closed=st.booleans())
+@ONCE
+def test_deep_nesting_is_one_line(tmp_path, capsys, depth, closed):
+    value = "[" * depth + ("]" * depth if closed else "")
+    path = scenario_file(tmp_path, LOT + f"points = {value}\n")
+    assert bad_input(capsys, ["run", str(path)]).startswith(f"{path}: ")
+    state = tmp_path / "state.json"
+    state.write_text('{"layout": ' + value + "}", encoding="utf-8")
+    assert bad_input(capsys, ["decide", str(state)]).startswith(f"{state}")
+
+
+@given(digits=st.integers(4301, 20000))
+@settings(
+    max_examples=5, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+def test_integers_with_thousands_of_digits_are_one_line(tmp_path, capsys, digits):
+    path = scenario_file(tmp_path, f"[layout]\nrows = {'9' * digits}\ncolumns = 8\n")
+    assert "too many digits" in bad_input(capsys, ["run", str(path)])
+    state = tmp_path / "state.json"
+    state.write_text(json.dumps({"scenario": PAPER_IVA})[:-1] + f', "counter": {"9" * digits}}}')
+    assert "too many digits" in bad_input(capsys, ["decide", str(state)])
+
+
+@pytest.mark.parametrize(
+    "data", [json.dumps({"scenario": PAPER_IVA}).encode("utf-16"), b'{"scenario": "\xe9"}']
+)
+def test_a_state_that_is_not_utf8_is_one_line(tmp_path, capsys, data):
+    state = tmp_path / "state.json"
+    state.write_bytes(data)
+    assert "not UTF-8 text" in bad_input(capsys, ["decide", str(state)])
+
+
+def test_decide_with_stdin_closed_or_a_directory(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr("sys.stdin", None)
+    assert "standard input is closed" in bad_input(capsys, ["decide", "-"])
+    closed = io.TextIOWrapper(io.BytesIO(b""))
+    closed.close()
+    monkeypatch.setattr("sys.stdin", closed)
+    assert "standard input is closed" in bad_input(capsys, ["decide", "-"])
+    assert (
+        bad_input(capsys, ["decide", str(tmp_path)])
+        == f"{tmp_path}: is a directory, expected a state file (.json)"
+    )
+
+
+# --- --plot and other output paths, checked before the episode runs -------------------------
+@pytest.mark.parametrize(
+    "where, expected",
+    [
+        ("", "expected a file name"),
+        ("out.xyz", "expected a file ending .png"),
+        ("/proc/nope/out.png", "cannot write"),
+        ("afile/out.png", "is a file, not a folder"),
+        ("adir.png", "is a directory"),
+    ],
+)
+def test_a_plot_path_that_cannot_be_written_is_refused_before_running(
+    tmp_path, capsys, monkeypatch, where, expected
+):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("x")
+    (tmp_path / "adir.png").mkdir()
+    ran = []
+    monkeypatch.setattr("parksim.episode.run_episode", lambda *a, **k: ran.append(1))
+    assert expected in bad_input(capsys, ["run", PAPER_IVA, "--plot", where])
+    assert not ran
+
+
+def test_plot_without_a_suffix_reports_the_file_it_wrote(tmp_path, capsys):
+    assert main(["run", PAPER_IVA, "--plot", str(tmp_path / "lot")]) == 0
+    assert f"picture    {tmp_path / 'lot.png'}" in capsys.readouterr().out
+    assert (tmp_path / "lot.png").is_file()
+
+
+def test_gui_without_an_x_server_is_one_line_at_once(capsys, monkeypatch):
+    monkeypatch.setenv("DISPLAY", ":97")
+    assert "no X server answers at DISPLAY=:97" in bad_input(
+        capsys, ["run", PAPER_IVA, "--backend", "sumo", "--gui"]
+    )
+
+
+def test_run_exits_1_when_the_episode_ends_in_error(capsys, monkeypatch):
+    from parksim.experiments.plan import EpisodeTask
+    from parksim.experiments.worker import error_result
+
+    def broken(scenario, strategy, seed, *args, **kwargs):
+        return error_result(scenario, "graph", "exact", EpisodeTask("guarded", 0.5, seed), "boom")
+
+    monkeypatch.setattr("parksim.episode.run_episode", broken)
+    assert main(["run", PAPER_IVA]) == EXIT_EPISODE_ERROR == 1
+    assert "error      boom" in capsys.readouterr().out
+
+
+# --- sweeps: consent, settings that cannot work ----------------------------------------------
+def small_sweep(tmp_path: Path) -> Path:
+    return scenario_file(
+        tmp_path,
+        'name = "tiny"\n' + LOT + '[sweep]\nstrategies = ["prudent"]\nseeds = "2"\n',
+        "tiny.toml",
+    )
+
+
+def test_overwrite_never_replaces_a_file_that_is_not_a_sweep_csv(tmp_path, capsys):
+    scenario = small_sweep(tmp_path)
+    mine = tmp_path / "mydata.csv"
+    mine.write_text("x,y\n1,2\n")
+    message = bad_input(capsys, ["sweep", str(scenario), "--out", str(mine), "--overwrite"])
+    assert message.startswith(f"{mine}: exists and is not a parksim sweep CSV")
+    assert mine.read_text() == "x,y\n1,2\n"
+    before = scenario.read_bytes()
+    message = bad_input(capsys, ["sweep", str(scenario), "--out", str(scenario), "--overwrite"])
+    assert "refusing to write there" in message and scenario.read_bytes() == before
+
+
+@pytest.mark.parametrize("side", ["summary.csv", "occupancy.png", "distributions.png"])
+def test_side_files_need_consent_and_must_be_parksim_files(tmp_path, capsys, side):
+    scenario, out = small_sweep(tmp_path), tmp_path / "run.csv"
+    other = tmp_path / f"run.{side}"
+    other.write_text("someone's notes")
+    message = bad_input(capsys, ["sweep", str(scenario), "--out", str(out)])
+    assert message.startswith(f"{other}: exists and is not")
+    assert not out.exists() and other.read_text() == "someone's notes"
+
+
+def test_side_files_of_an_earlier_sweep_need_consent(tmp_path, capsys):
+    scenario, out = small_sweep(tmp_path), tmp_path / "ok.csv"
+    assert main(["sweep", str(scenario), "--out", str(out), "--no-plot"]) == 0
+    capsys.readouterr()
+    out.rename(tmp_path / "gone.csv")  # the CSV gone, its summary stays
+    message = bad_input(capsys, ["sweep", str(scenario), "--out", str(out), "--no-plot"])
+    assert message.startswith(f"{tmp_path / 'ok.summary.csv'}: already exists; add --resume")
+    assert main(["sweep", str(scenario), "--out", str(out), "--overwrite", "--no-plot"]) == 0
+
+
+def test_a_summary_path_that_is_a_directory_is_refused_before_running(tmp_path, capsys):
+    scenario, out = small_sweep(tmp_path), tmp_path / "run.csv"
+    (tmp_path / "run.summary.csv").mkdir()
+    assert "is a directory" in bad_input(capsys, ["sweep", str(scenario), "--out", str(out)])
+    assert not out.exists()
+    assert main(["sweep", str(scenario), "--out", str(tmp_path / "b.csv"), "--no-plot"]) == 0
+    capsys.readouterr()
+    (tmp_path / "b.summary.csv").unlink()
+    (tmp_path / "b.summary.csv").mkdir()
+    assert "is a directory" in bad_input(capsys, ["plot", str(tmp_path / "b.csv")])
+
+
+@pytest.mark.parametrize(
+    "value, message", [("abc", "cost: expected a number, got 'abc'"), ("nan", None)]
+)
+def test_plot_on_text_or_nan_in_a_numeric_column(tmp_path, capsys, value, message):
+    import csv
+
+    scenario, out = small_sweep(tmp_path), tmp_path / "run.csv"
+    assert main(["sweep", str(scenario), "--out", str(out), "--no-plot"]) == 0
+    capsys.readouterr()
+    rows = list(csv.reader(out.open()))
+    rows[1][rows[0].index("cost")] = value
+    with out.open("w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows(rows)
+    if message:
+        assert bad_input(capsys, ["plot", str(out)]) == f"{out}:2: {message}"
+    else:
+        assert main(["plot", str(out)]) == 0
+
+
+@pytest.mark.parametrize(
+    "flags, expected",
+    [
+        (["--strategies", ","], "--strategies: expected at least one strategy"),
+        (["--scheduler", ""], "--scheduler: expected a scheduler address"),
+        (["--workers", "100000"], "--workers: expected at most"),
+    ],
+)
+def test_sweep_settings_that_would_silently_do_something_else(tmp_path, capsys, flags, expected):
+    out = tmp_path / "x.csv"
+    assert bad_input(
+        capsys, ["sweep", str(small_sweep(tmp_path)), "--out", str(out), *flags]
+    ).startswith(expected)
+    assert not out.exists()
+
+
+def test_an_empty_occupancy_list_means_the_scenarios_own(tmp_path):
+    from parksim.experiments import plan_sweep
+
+    path = scenario_file(tmp_path, LOT + "[sweep]\noccupancy = []\n")
+    assert plan_sweep(path).own_occupancy
+
+
+def test_enumerate_on_a_lot_too_big_is_refused_before_starting(tmp_path, capsys):
+    out = tmp_path / "x.csv"
+    path = scenario_file(tmp_path, "[layout]\nrows = 8\ncolumns = 4\n")  # 8! aisle orders
+    assert main(["run", str(path), "--solver", "enumerate"]) == EXIT_BAD_INPUT  # as run does
+    capsys.readouterr()
+    message = bad_input(capsys, ["sweep", str(path), "--solver", "enumerate", "--out", str(out)])
+    assert message.startswith("--solver enumerate cannot run this sweep: ")
+    assert not out.exists()
+
+
+def test_enumerate_on_a_small_lot_still_runs(tmp_path, capsys):
+    path = scenario_file(
+        tmp_path,
+        "[layout]\nrows = 2\ncolumns = 4\n[sweep]\nstrategies = ['guarded']\nseeds = '2'\n",
+    )
+    assert (
+        main(
+            [
+                "sweep",
+                str(path),
+                "--solver",
+                "enumerate",
+                "--out",
+                str(tmp_path / "e.csv"),
+                "--no-plot",
+            ]
+        )
+        == 0
+    )
+    assert "errors" not in capsys.readouterr().err
+
+
+# --- the Dask scheduler --------------------------------------------------------------------
+def test_a_port_that_accepts_but_is_not_dask_is_refused_within_the_bound(
+    capsys, monkeypatch, tmp_path
+):
+    from parksim.experiments import execute
+
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen()
+    accepted = []
+    threading.Thread(target=lambda: accepted.append(server.accept()), daemon=True).start()
+    monkeypatch.setattr(execute, "DASK_CONNECT_TIMEOUT_S", 1.0)
+    address = f"tcp://127.0.0.1:{server.getsockname()[1]}"
+    try:
+        message = bad_input(
+            capsys, ["sweep", PAPER_IVA, "--scheduler", address, "--out", str(tmp_path / "d.csv")]
+        )
+    finally:
+        server.close()
+    assert message.startswith(
+        f"--scheduler {address}: the Dask scheduler does not answer (no Dask handshake"
+    )
+    assert "Exception ignored" not in capsys.readouterr().err
+
+
+# --- traffic that cannot be in equilibrium ---------------------------------------------------
+def test_a_saturated_exit_gate_is_warned_about(tmp_path, capsys):
+    from parksim.saturation import scenario_warnings, traffic_warnings
+
+    assert traffic_warnings(0.0, 60.0, 100, 95) == []  # a frozen lot: nobody leaves
+    assert scenario_warnings(load_scenario(ROOT / "scenarios" / "default.toml"), 0.95) == []
+    gate = traffic_warnings(100.0, 60.0, 200, 190)  # 190 cars leaving within a minute or so
+    assert len(gate) == 1 and "exit gate" in gate[0] and "Little's law" in gate[0]
+    full = traffic_warnings(1000.0, 3600.0, 100, 0)  # 1,000 cars staying an hour: 1,000 spots
+    assert any("saturates" in line for line in full)
+    path = scenario_file(
+        tmp_path,
+        "[layout]\nrows = 3\ncolumns = 20\nrow_gap = 16.0\ncol_gap = 2.5\n"
+        "[traffic]\narrivals_per_hour = 60.0\nstay_mean_s = 30.0\n",
+    )
+    from parksim.experiments import plan_sweep
+    from parksim.experiments.preflight import check_plan
+
+    check_plan(plan_sweep(path, occupancies="0.95", backend="sumo"))
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("parksim: warning: ") and "exit gate" in err[0]
+
+
+# --- a long free list ---------------------------------------------------------------------
+def test_a_free_list_of_200000_entries_loads(tmp_path):
+    spots = [f"r{r}c{c}{s}" for r in range(1, 101) for c in range(2, 1000) for s in "ud"]
+    free = json.dumps(spots)
+    path = scenario_file(
+        tmp_path,
+        f"[layout]\nrows = 100\ncolumns = 1000\n[occupancy]\nmode = 'fixed'\nfree = {free}\n",
+    )
+    scenario = load_scenario(path)
+    assert len(scenario.occupancy.free) == len(spots) == 199_600
