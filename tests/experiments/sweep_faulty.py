@@ -78,9 +78,14 @@ def hang_in_two_episodes(scenario, strategy, seed, backend="graph", solver=None,
     return run_episode(scenario, strategy, seed, backend, solver, **options)
 
 
-def slower_episode(scenario, strategy, seed, backend="graph", solver=None, **options):
-    """A real episode that takes at least 100 ms: a sweep that lasts while another starts."""
+def episode_after_marker(scenario, strategy, seed, backend="graph", solver=None, **options):
+    """Seeds after the first wait (up to a minute) for the file named by $PARKSIM_TEST_MARKER:
+    a sweep that is surely still running while the test does something else."""
     import time
+    from pathlib import Path
 
-    time.sleep(0.1)
+    marker = Path(os.environ["PARKSIM_TEST_MARKER"])
+    deadline = time.monotonic() + 60
+    while seed > 0 and not marker.exists() and time.monotonic() < deadline:
+        time.sleep(0.02)
     return run_episode(scenario, strategy, seed, backend, solver, **options)

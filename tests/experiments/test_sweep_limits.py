@@ -64,13 +64,14 @@ def test_two_sweeps_racing_on_one_csv_leave_one_whole_result(small_scenario, tmp
     out = tmp_path / "race.csv"
     script = (
         "import sys; from parksim.experiments import plan_sweep, run_sweep;"
-        "from sweep_faulty import slower_episode;"
-        "plan = plan_sweep(sys.argv[1], strategies='prudent,meek', seeds='0..9', workers=1);"
-        "run_sweep(plan, sys.argv[2], episode_fn=slower_episode)"
+        "from sweep_faulty import episode_after_marker;"
+        "plan = plan_sweep(sys.argv[1], strategies='prudent,meek', seeds='0..9', workers=1, batch_size=1);"
+        "run_sweep(plan, sys.argv[2], episode_fn=episode_after_marker)"
     )
+    marker = tmp_path / "go"
     first = subprocess.Popen(
         [sys.executable, "-c", script, str(small_scenario), str(out)],
-        env=_env(),
+        env={**_env(), "PARKSIM_TEST_MARKER": str(marker)},
         stderr=subprocess.PIPE,
         text=True,
     )
@@ -81,6 +82,7 @@ def test_two_sweeps_racing_on_one_csv_leave_one_whole_result(small_scenario, tmp
         "sweep", str(small_scenario), "--strategies", "prudent,meek", "--seeds", "0..9",
         "--no-plot", "--out", str(out), "--overwrite",
     )  # fmt: skip
+    marker.write_text("go")  # the first sweep may finish now
     assert first.wait(timeout=120) == 0, first.stderr.read()
     assert second.returncode == 2 and "another sweep is writing it" in second.stderr
     frame = read_results(out)  # validates: one header, whole lines, no episode twice
