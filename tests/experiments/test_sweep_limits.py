@@ -65,7 +65,8 @@ def test_two_sweeps_racing_on_one_csv_leave_one_whole_result(small_scenario, tmp
     script = (
         "import sys; from parksim.experiments import plan_sweep, run_sweep;"
         "from sweep_faulty import episode_after_marker;"
-        "plan = plan_sweep(sys.argv[1], strategies='prudent,meek', seeds='0..9', workers=1, batch_size=1);"
+        "plan = plan_sweep(sys.argv[1], strategies='prudent,meek', seeds='0..9', workers=1,"
+        " batch_size=1);"
         "run_sweep(plan, sys.argv[2], episode_fn=episode_after_marker)"
     )
     marker = tmp_path / "go"
