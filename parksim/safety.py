@@ -2,7 +2,7 @@
 parsers that recurse or overflow, and output paths that would replace someone else's file.
 
 Each check raises :class:`UnsafeInput` (a ``ValueError``) with one line naming the problem; the
-callers turn it into their own bad-input error.
+callers may turn it into their own input error (it is one already).
 """
 
 from __future__ import annotations
@@ -13,6 +13,8 @@ import tomllib
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
+
+from parksim.errors import InputError
 
 # A scenario name becomes a folder (sumo_nets/NAME) and part of file names: a plain word, so
 # that it can never climb out of (or be) the folder it is put in.
@@ -30,7 +32,7 @@ MAX_SEED = 2**63 - 1
 MAX_SEEDS = 100_000
 
 
-class UnsafeInput(ValueError):
+class UnsafeInput(InputError):
     """Input that would be unsafe to use as given; the message says why."""
 
 

@@ -234,7 +234,12 @@ SCHEMA: dict[str, dict[str, Key]] = {
             ["guarded", "secure", "prudent", "meek", "oracle"],
             "Strategies compared (same occupancy per seed).",
         ),
-        "seeds": Key("str", "0..49", "Seeds: 'A..B' (inclusive) or a count 'N' (0..N-1); at most 100,000, each below 2**63."),
+        "seeds": Key(
+            "str",
+            "0..49",
+            "Seeds: 'A..B' (inclusive) or a count 'N' (0..N-1); at most 100,000 seeds, each"
+            " below 2**63.",
+        ),
         "occupancy": Key(
             "list[float]",
             [],
