@@ -17,7 +17,8 @@ import sys
 
 import numpy as np
 
-from parksim.experiments.plan import GAME_STRATEGIES, PlanError, SweepPlan
+from parksim.experiments.plan import PlanError, SweepPlan
+from parksim.planners.registry import strategies
 
 EXIT_FAILED = 1  # the run failed for a reason that is not the input's (full disk, ...)
 WORKERS_PER_CORE = 4
@@ -42,7 +43,8 @@ def enumerate_refusal(plan: SweepPlan) -> str | None:
     from parksim.occupancy import free_spot_count
     from parksim.planners.actions import count_lot_actions, count_vehicle_actions
 
-    if plan.solver != "enumerate" or not set(plan.strategies) & set(GAME_STRATEGIES):
+    game = {s.name for s in strategies() if s.takes_solver}
+    if plan.solver != "enumerate" or not set(plan.strategies) & game:
         return None
     settings = plan.scenario.planner
     for occupancy in plan.occupancies:
