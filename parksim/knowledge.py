@@ -85,11 +85,11 @@ class Knowledge:
 
     def unvisited_aisles(self, lot: Lot) -> frozenset[int]:
         """Aisles with spots not yet driven in this lap: what a traversal must still cover."""
-        return frozenset(lot.aisles) - self.visited_aisles(lot)
+        return frozenset(lot.searched_aisles) - self.visited_aisles(lot)
 
     def blocked_aisles(self, lot: Lot) -> frozenset[int]:
-        """Rows a walk may not turn into: driven in this lap (the current one too), or spotless."""
-        return frozenset(range(1, lot.rows + 1)) - self.unvisited_aisles(lot)
+        """Aisles a walk may not turn into: driven in this lap (the current one too), or spotless."""
+        return frozenset(lot.aisle_ids) - self.unvisited_aisles(lot)
 
     def unvisited_spot_nodes(self, lot: Lot) -> tuple[str, ...]:
         visited = self.visited_nodes

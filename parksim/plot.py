@@ -12,11 +12,45 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+from parksim.lot import Lot  # noqa: E402
 from parksim.occupancy import draw_free_spots  # noqa: E402
 from parksim.record import EpisodeResult  # noqa: E402
 from parksim.scenario import Scenario  # noqa: E402
 
 FREE, TAKEN, PATH, TOOK = "#4caf50", "#9e9e9e", "#d32f2f", "#1565c0"
+
+
+def _spacing(lot: Lot) -> tuple[float, float]:
+    """Typical distance between nodes along an aisle, and between aisles (for stall sizes)."""
+    along = [
+        lot.edge_length(a, b)
+        for aisle in lot.aisles
+        for a, b in zip(aisle.span(0), aisle.span(0)[1:], strict=False)
+    ]
+    col_gap = min((d for d in along if d > 0), default=1.0)
+    across = [
+        lot.edge_length(a, b)
+        for a, nbrs in lot.neighbors.items()
+        for b in nbrs
+        if lot.aisle_of(a) is None and lot.aisle_of(b) is None and "entrance" not in (
+            lot.nodes[a].kind,
+            lot.nodes[b].kind,
+        )
+    ]
+    row_gap = min((d for d in across if d > 0), default=2.0 * col_gap)
+    return col_gap, row_gap
+
+
+def _drawn_links(lot: Lot) -> list[tuple[str, str]]:
+    """Every connection once, for the lanes drawn under the spots."""
+    seen: set[frozenset[str]] = set()
+    out = []
+    for a, nbrs in lot.neighbors.items():
+        for b in nbrs:
+            if frozenset((a, b)) not in seen:
+                seen.add(frozenset((a, b)))
+                out.append((a, b))
+    return out
 
 
 def plot_episode(
@@ -29,25 +63,22 @@ def plot_episode(
     lot = scenario.lot()
     if free_spots is None:
         free_spots = draw_free_spots(lot, scenario.occupancy, record.seed)
-    lay = lot.layout
-    width, depth = lay.col_gap * 0.9, min(lay.row_gap * 0.32, lay.col_gap * 2.0)
-    data_w = (lot.columns + 1) * lay.col_gap
-    data_h = (lot.rows - 1) * lay.row_gap + 2.5 * depth + lay.row_gap * 0.3
+    col_gap, row_gap = _spacing(lot)
+    width, depth = col_gap * 0.9, min(row_gap * 0.32, col_gap * 2.0)
+    xs_all = [n.x for n in lot.nodes.values() if n.kind != "entrance"]
+    ys_all = [n.y for n in lot.nodes.values()]
+    data_w = max(xs_all) - min(xs_all) + 2 * col_gap
+    data_h = max(ys_all) - min(ys_all) + 2.5 * depth + row_gap * 0.3
     scale = 11.0 / max(data_w, data_h)
     fig, ax = plt.subplots(figsize=(max(5.0, data_w * scale + 1.5), max(3.5, data_h * scale + 2.0)))
-    for r in range(1, lot.rows + 1):
-        a, b = lot.nodes[f"r{r}c1"], lot.nodes[f"r{r}c{lot.columns}"]
-        ax.plot([a.x, b.x], [a.y, b.y], color="#cfd8dc", lw=3, zorder=1)
-    for c in (1, lot.columns):
-        a, b = lot.nodes[f"r1c{c}"], lot.nodes[f"r{lot.rows}c{c}"]
-        ax.plot([a.x, b.x], [a.y, b.y], color="#cfd8dc", lw=3, zorder=1)
-    corner = lot.nodes[lot.entrance_corner]
-    gate = lot.nodes["entrance"]
-    ax.plot([corner.x, gate.x], [corner.y, gate.y], color="#cfd8dc", lw=3, zorder=1)
+    for a, b in _drawn_links(lot):
+        na, nb = lot.nodes[a], lot.nodes[b]
+        ax.plot([na.x, nb.x], [na.y, nb.y], color="#cfd8dc", lw=3, zorder=1)
+    gate = lot.nodes[lot.entrance.id]
     for spot in lot.spots:
         node = lot.nodes[spot.node]
         offset = -1 if spot.side == "u" else 1  # row 1 is drawn on top (y axis inverted)
-        y0 = node.y + offset * (0.12 * lay.row_gap) + (-depth if offset < 0 else 0)
+        y0 = node.y + offset * (0.12 * row_gap) + (-depth if offset < 0 else 0)
         colour = FREE if spot.id in free_spots else TAKEN
         took = record.parked_node == spot.node and spot.id in free_spots
         edge = TOOK if took else "white"

@@ -2,8 +2,10 @@
 
 An admissible walk goes forward in an aisle, never U-turns, never leaves by the entrance and
 never drives an aisle twice (nor one the car has already driven in this lap). Once a car turns
-into an aisle it drives all of it, so the search runs over the connector nodes only, with each
-aisle as one jump; the costs along an aisle come out of precomputed offsets, vectorised.
+into an aisle it drives all of it, so the search runs over the junction nodes only (those off
+the aisles), with each aisle as one jump; the costs along an aisle come out of precomputed
+offsets from either end, vectorised. Nothing here assumes a shape: aisles, their ends and the
+moves come from the :class:`~parksim.lot.Lot`.
 
 The search is over (node, previous node) states and does not remember the aisles a walk has
 used. That is exact as long as no relaxation would re-enter an aisle the walk already drove;
@@ -11,8 +13,9 @@ when one would, :func:`reach` says so and redoes the search with the used aisles
 (:func:`_reach_tracking_aisles`), which is exact always.
 
 A walk to a spot node never strands the car: it drives on to the far end of that aisle, where
-it may turn up or down towards any aisle left, so every such walk starts some full admissible
-traversal, and the cheapest walk's cost is the group's ``d_g`` of SPEC section 5.
+it may go on towards any aisle left (on the paper's grid it may turn up or down; elsewhere a
+planner only offers moves from which :meth:`~parksim.lot.Lot.can_complete` holds), so the
+cheapest walk's cost is the group's ``d_g`` of SPEC section 5.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from parksim.costs import CostModel
-from parksim.lot import Lot
+from parksim.lot import AisleEntry, Lot, junction_entries
 
 INF = math.inf
 
@@ -41,22 +44,40 @@ class AisleGeometry:
     lot: Lot
     costs: CostModel
     index: dict[str, int] = field(repr=False)
-    aisle: np.ndarray = field(repr=False)  # row of each spot node
-    from_left: np.ndarray = field(repr=False)  # running cost from the row's left connector
-    from_right: np.ndarray = field(repr=False)  # ... from its right connector
+    aisle: np.ndarray = field(repr=False)  # aisle id of each spot node
+    from_left: np.ndarray = field(repr=False)  # running cost from the aisle's end 0
+    from_right: np.ndarray = field(repr=False)  # ... from its end 1 (inf: one-way aisle)
     capacity: np.ndarray = field(repr=False)
     terminal: np.ndarray = field(repr=False)  # J_t of each spot node
-    through: dict[tuple[int, str], float] = field(repr=False)  # aisle length entered from side
+    through: dict[tuple[int, int], float] = field(repr=False)  # aisle cost entered from side
     # for each (node, previous node) state off the aisles' interiors, what the search may do:
-    # ("aisle", row, side, exit node, last interior node, cost) or ("move", next node, cost)
+    # ("aisle", aisle, side, exit node, last interior node, cost) or ("move", next node, cost)
     transitions: dict[State, tuple[tuple, ...]] = field(repr=False, default_factory=dict)
     # searches already done, by (previous node, node, blocked aisles, base cost): a sweep meets
     # the same states over and over (every episode starts at the entrance)
     searches: dict[tuple, Reach] = field(repr=False, default_factory=dict)
 
+    # cheapest junction-only walks into each aisle, by state (see ``junction_entries``)
+    entries: dict[tuple[str | None, str], tuple[AisleEntry, ...]] = field(
+        repr=False, default_factory=dict
+    )
+
     @property
     def n(self) -> int:
         return len(self.index)
+
+    @property
+    def n_aisle_slots(self) -> int:
+        """Length of arrays indexed by aisle id."""
+        return max(self.lot.aisle_ids, default=0) + 1
+
+    def entries_from(self, prev: str | None, cur: str) -> tuple[AisleEntry, ...]:
+        """Cheapest junction-only walks from a state off the aisles into each aisle."""
+        key = (prev, cur)
+        found = self.entries.get(key)
+        if found is None:
+            found = self.entries[key] = junction_entries(self.lot, prev, cur, self.costs.edge)
+        return found
 
     def moves(self, cur: str, prev: str | None) -> tuple[tuple, ...]:
         key = (cur, prev)
@@ -69,15 +90,12 @@ class AisleGeometry:
 def _transitions(geo: AisleGeometry, cur: str, prev: str | None) -> tuple[tuple, ...]:
     lot, costs = geo.lot, geo.costs
     out: list[tuple] = []
-    node = lot.nodes[cur]
     for nxt in lot.next_nodes(prev, cur):
-        nnode = lot.nodes[nxt]
-        if nnode.kind == "spot":
-            side = "L" if node.col == 1 else "R"
-            span = _aisle_span(lot, nnode.row, side)
-            out.append(
-                ("aisle", nnode.row, side, span[-1], span[-2], geo.through[(nnode.row, side)])
-            )
+        aisle = lot.aisle_of(nxt)
+        if aisle is not None:
+            side = lot.entry_side(aisle, cur)
+            span = lot.aisle(aisle).span(side)
+            out.append(("aisle", aisle, side, span[-1], span[-2], geo.through[(aisle, side)]))
         else:
             out.append(("move", nxt, costs.edge[(cur, nxt)]))
     return tuple(out)
@@ -85,24 +103,25 @@ def _transitions(geo: AisleGeometry, cur: str, prev: str | None) -> tuple[tuple,
 
 @lru_cache(maxsize=64)
 def geometry(lot: Lot, costs: CostModel) -> AisleGeometry:
-    cols = lot.columns
     index = {nid: i for i, nid in enumerate(lot.spot_nodes)}
-    aisle = np.array([lot.nodes[n].row for n in lot.spot_nodes], dtype=np.int64)
+    aisle = np.array([lot.aisle_of(n) for n in lot.spot_nodes], dtype=np.int64)
     from_left = np.zeros(len(index))
-    from_right = np.zeros(len(index))
-    through: dict[tuple[int, str], float] = {}
-    for r in range(1, lot.rows + 1):
-        row = [f"r{r}c{c}" for c in range(1, cols + 1)]
-        steps = [costs.edge[(a, b)] for a, b in zip(row, row[1:], strict=False)]
+    from_right = np.full(len(index), INF)
+    through: dict[tuple[int, int], float] = {}
+    for a in lot.aisles:
+        row = a.span(0)
+        steps = [costs.edge[(x, y)] for x, y in zip(row, row[1:], strict=False)]
         left = np.concatenate([[0.0], np.cumsum(steps)])
-        back = [costs.edge[(b, a)] for a, b in zip(row, row[1:], strict=False)]
-        right = np.concatenate([np.cumsum(back[::-1])[::-1], [0.0]])
-        through[(r, "L")] = float(left[-1])
-        through[(r, "R")] = float(right[0])
-        for c, nid in enumerate(row, start=1):
+        through[(a.id, 0)] = float(left[-1])
+        right = np.full(len(row), INF)
+        if a.two_way:
+            back = [costs.edge[(y, x)] for x, y in zip(row, row[1:], strict=False)]
+            right = np.concatenate([np.cumsum(back[::-1])[::-1], [0.0]])
+            through[(a.id, 1)] = float(right[0])
+        for k, nid in enumerate(row):
             if nid in index:
-                from_left[index[nid]] = left[c - 1]
-                from_right[index[nid]] = right[c - 1]
+                from_left[index[nid]] = left[k]
+                from_right[index[nid]] = right[k]
     capacity = np.array([lot.capacity(n) for n in lot.spot_nodes], dtype=np.int64)
     terminal = np.array([costs.terminal[n] for n in lot.spot_nodes])
     return AisleGeometry(
@@ -120,18 +139,18 @@ class Reach:
     geo: AisleGeometry
     start: State
     base: float  # running cost already spent to reach ``start`` (a first move)
-    # cost at the connector just before turning into aisle a from side s, and the state there
-    entry: dict[tuple[int, str], tuple[float, object]]
+    # cost at the end node just before turning into aisle a from side s, and the walk there
+    entry: dict[tuple[int, int], tuple[float, object]]
     ahead: dict[str, float]  # nodes ahead in the aisle the walk starts in
     exact_fallback: bool = False
-    invalid: set[tuple[int, str]] = field(default_factory=set)
+    invalid: set[tuple[int, int]] = field(default_factory=set)
 
     def _entries(self) -> tuple[np.ndarray, np.ndarray]:
-        rows = self.geo.lot.rows
-        enter_left = np.full(rows + 1, INF)
-        enter_right = np.full(rows + 1, INF)
+        slots = self.geo.n_aisle_slots
+        enter_left = np.full(slots, INF)
+        enter_right = np.full(slots, INF)
         for (a, side), (cost, _) in self.entry.items():
-            if side == "L":
+            if side == 0:
                 enter_left[a] = cost
             else:
                 enter_right[a] = cost
@@ -147,7 +166,7 @@ class Reach:
         via_right = enter_right[geo.aisle] + geo.from_right
         for row, side in self.invalid:
             in_row = geo.aisle == row
-            if side == "L":
+            if side == 0:
                 used = in_row & (via_left <= via_right) & np.isfinite(via_left)
             else:
                 used = in_row & (via_right <= via_left) & np.isfinite(via_right)
@@ -176,12 +195,13 @@ class Reach:
                 walk.append(lot.next_nodes(prev, walk[-1])[0])
                 prev = walk[-2]
             return walk
-        row = lot.nodes[target].row
+        row = lot.aisle_of(target)
+        assert row is not None, target
         best = None
-        for side in ("L", "R"):
+        for side in (0, 1):
             if (row, side) in self.entry:
                 cost, chain = self.entry[(row, side)]
-                off = self.geo.from_left if side == "L" else self.geo.from_right
+                off = self.geo.from_left if side == 0 else self.geo.from_right
                 total = cost + off[self.geo.index[target]]
                 if best is None or total < best[0] - 1e-12:
                     best = (total, side, chain)
@@ -189,10 +209,8 @@ class Reach:
             raise ValueError(f"no admissible walk to {target}")
         _, side, chain = best
         walk = _expand_chain(lot, chain)
-        cols = lot.columns
-        col = lot.nodes[target].col
-        span = range(2, col + 1) if side == "L" else range(cols - 1, col - 1, -1)
-        walk.extend(f"r{row}c{c}" for c in span)
+        span = lot.aisle(row).span(side)
+        walk.extend(span[1 : span.index(target) + 1])
         return walk
 
 
@@ -202,7 +220,8 @@ def _expand_chain(lot: Lot, chain: Any) -> list[str]:
     while chain is not None:
         kind, payload, parent = chain  # type: ignore[misc]  # (kind, payload, parent chain)
         if kind == "aisle":
-            pieces.append(_aisle_span(lot, *payload))
+            aisle, side = payload
+            pieces.append(list(lot.aisle(aisle).span(side)))
         else:
             pieces.append(list(payload))
         chain = parent
@@ -212,12 +231,6 @@ def _expand_chain(lot: Lot, chain: Any) -> list[str]:
             if not walk or walk[-1] != nid:
                 walk.append(nid)
     return walk
-
-
-def _aisle_span(lot: Lot, row: int, side: str) -> list[str]:
-    cols = lot.columns
-    order = range(1, cols + 1) if side == "L" else range(cols, 0, -1)
-    return [f"r{row}c{c}" for c in order]
 
 
 def reach(
@@ -262,7 +275,7 @@ def _start(geo: AisleGeometry, prev: str | None, here: str, base: float):
         p, cur = cur, nxt
         if lot.nodes[cur].kind == "spot" and lot.capacity(cur) > 0:
             ahead[cur] = cost
-    return ahead, [(cost, cur, p, ("start", walk, None), frozenset({node.row}))]
+    return ahead, [(cost, cur, p, ("start", walk, None), frozenset({node.aisle}))]
 
 
 def _search(geo, prev, here, blocked, base, track_aisles: bool) -> Reach:
@@ -274,8 +287,8 @@ def _search(geo, prev, here, blocked, base, track_aisles: bool) -> Reach:
     refused, which is exact always (exponential in the worst case).
     """
     ahead, seeds = _start(geo, prev, here, base)
-    entry: dict[tuple[int, str], tuple[float, object]] = {}
-    invalid: set[tuple[int, str]] = set()  # entries whose cheapest walk re-enters an aisle
+    entry: dict[tuple[int, int], tuple[float, object]] = {}
+    invalid: set[tuple[int, int]] = set()  # entries whose cheapest walk re-enters an aisle
     best: dict[tuple, float] = {}
     heap: list = []
     counter = 0

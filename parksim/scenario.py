@@ -19,7 +19,9 @@ from typing import Any
 
 from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostModel, CostSettings, build_costs
 from parksim.errors import InputError
-from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, node_id
+from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, corner_node
+from parksim.lot.grid import NODE_ID as _NODE
+from parksim.lot.grid import ROW_KEY as _ROW
 from parksim.planners import SOLVERS, PlannerSettings, strategy_names
 from parksim.planners.base import PlanContext
 
@@ -328,9 +330,6 @@ def _replace_solver(settings: PlannerSettings, solver: str) -> PlannerSettings:
 
 # --- reading and validation --------------------------------------------------------------
 # Every message has the form "FILE: section.key: expected X, got Y".
-_NODE = re.compile(r"^r(\d+)c(\d+)$")
-_SPOT = re.compile(r"^r(\d+)c(\d+)([ud])$")
-_ROW = re.compile(r"^r(\d+)$")
 SIDE_VALUES = ("ud", "du", "u", "d", "")
 
 
@@ -441,17 +440,12 @@ def _section(source: str, data: Mapping[str, Any], name: str) -> dict[str, Any]:
     return out
 
 
-def _corner_node(corner: str, rows: int, cols: int) -> str:
-    row = rows if corner.startswith("bottom") else 1
-    return node_id(row, cols if corner.endswith("right") else 1)
-
-
 def _layout(source: str, raw: dict[str, Any]) -> Layout:
     rows, cols = raw["rows"], raw["columns"]
     door = raw["door"]
     if isinstance(door, str):
         if door in CORNERS:
-            door = _corner_node(door, rows, cols)
+            door = corner_node(door, rows, cols)
         m = _NODE.match(door)
         if not m or not (1 <= int(m[1]) <= rows and 1 <= int(m[2]) <= cols):
             raise _fail(

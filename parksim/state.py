@@ -50,8 +50,7 @@ def check_path(lot: Lot, path: list[str], source: str = "<state>") -> None:
             raise _fail(
                 source,
                 "path",
-                f"expected node ids of the lot (entrance, r1c1..r{lot.rows}c"
-                f"{lot.columns}), got {nid!r}",
+                f"expected node ids of the lot ({lot.id_hint}), got {nid!r}",
             )
         if i == 0:
             continue

@@ -21,7 +21,7 @@ import numpy as np
 
 from parksim.errors import InputError
 from parksim.knowledge import Knowledge
-from parksim.lot import ENTRANCE, Lot
+from parksim.lot import AisleEntry, Lot
 from parksim.routes import INF, AisleGeometry
 
 
@@ -34,7 +34,7 @@ def vehicle_actions(lot: Lot, knowledge: Knowledge) -> list[tuple[str, ...]]:
     """Every admissible traversal from the current position, by breadth-first search.
 
     A frontier entry is (walk so far, aisles still to explore); the walk's last two nodes give
-    position and heading. A traversal ends at the connector where it leaves its last aisle.
+    position and heading. A traversal ends at the junction where it leaves its last aisle.
     """
     here, prev = knowledge.here, knowledge.prev
     unexplored = knowledge.unvisited_aisles(lot)
@@ -72,21 +72,11 @@ def traversal_running_costs(
 
 
 def _first_aisles(lot: Lot, knowledge: Knowledge, unvisited: frozenset[int]) -> list[int]:
-    """Aisles an order may start with, given the heading (no U-turns).
-
-    On a connector heading up or down, only aisles at this row or ahead; just out of an aisle
-    (possible with the aisle unvisited only after a new lap), not that aisle again.
-    """
-    here, prev = knowledge.here, knowledge.prev
-    if lot.aisle_of(here) is not None or here == ENTRANCE:
-        return sorted(unvisited)
-    row = lot.nodes[here].row
-    if lot.heading_is_vertical(prev, here):
-        step = row - lot.nodes[prev].row  # type: ignore[index]
-        return sorted(a for a in unvisited if (a - row) * step >= 0)
-    if prev is not None and lot.aisle_of(prev) == row:
-        return sorted(unvisited - {row})
-    return sorted(unvisited)
+    """Aisles an order may start with, given the heading: those the junctions ahead lead into
+    once the current aisle is driven (on the paper's grid, heading up or down a connector, the
+    aisles at this row or ahead; just out of an aisle, not that aisle again)."""
+    state = lot.aisle_exit(knowledge.prev, knowledge.here)
+    return sorted(e.aisle for e in lot.entries(*state) if e.aisle in unvisited)
 
 
 def count_vehicle_actions(lot: Lot, knowledge: Knowledge) -> int:
@@ -126,8 +116,18 @@ def sample_aisle_orders(
     return list(chosen)
 
 
-def traversal_of_order(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> tuple[str, ...]:
-    """The node sequence of the traversal that drives the aisles in ``order``."""
+def _entry(entries: Sequence[AisleEntry], aisle: int) -> AisleEntry:
+    for e in entries:
+        if e.aisle == aisle:
+            return e
+    raise ValueError(f"aisle {aisle} cannot be entered from here")
+
+
+def traversal_of_order(
+    lot: Lot, knowledge: Knowledge, order: Sequence[int], geo: AisleGeometry | None = None
+) -> tuple[str, ...]:
+    """The node sequence of the traversal that drives the aisles in ``order`` (between aisles,
+    the cheapest junction walk with ``geo``'s costs, else the one of fewest moves)."""
     walk = [knowledge.here]
     prev = knowledge.prev
     # finish the current aisle
@@ -135,16 +135,13 @@ def traversal_of_order(lot: Lot, knowledge: Knowledge, order: Sequence[int]) -> 
         (nxt,) = lot.next_nodes(prev, walk[-1])
         prev = walk[-1]
         walk.append(nxt)
-    if walk[-1] == ENTRANCE:
-        walk.append(lot.entrance_corner)
-    for row in order:
-        node = lot.nodes[walk[-1]]
-        col = node.col
-        step = 1 if row > node.row else -1
-        for r in range(node.row + step, row + step, step) if row != node.row else ():
-            walk.append(f"r{r}c{col}")
-        cols = range(2, lot.columns + 1) if col == 1 else range(lot.columns - 1, 0, -1)
-        walk.extend(f"r{row}c{c}" for c in cols)
+    state = (prev, walk[-1])
+    for aisle in order:
+        entries = geo.entries_from(*state) if geo is not None else lot.entries(*state)
+        e = _entry(entries, aisle)
+        walk.extend(e.walk[1:])
+        walk.extend(lot.aisle(aisle).span(e.side)[1:])
+        state = e.exit_state
     return tuple(walk)
 
 
@@ -156,7 +153,6 @@ def order_costs(
     Nodes the order does not reach (behind the car, in aisles already driven) cost ``inf``.
     """
     lot, edge = geo.lot, geo.costs.edge
-    rows = lot.rows
     here, prev = knowledge.here, knowledge.prev
     base = np.full(geo.n, INF)
     cost, cur = 0.0, here
@@ -170,39 +166,21 @@ def order_costs(
             prev, cur = cur, nxt
             if cur in geo.index:
                 base[geo.index[cur]] = cost
-    elif here == ENTRANCE:
-        cost += edge[(ENTRANCE, lot.entrance_corner)]
-        cur = lot.entrance_corner
-    start_row, start_col = lot.nodes[cur].row, lot.nodes[cur].col
-    # vertical running cost along each connector, cumulative by row
-    vertical = {}
-    for col in (1, lot.columns):
-        down = [0.0]
-        for r in range(1, rows):
-            down.append(down[-1] + edge[(f"r{r}c{col}", f"r{r + 1}c{col}")])
-        up = [0.0]
-        for r in range(1, rows):
-            up.append(up[-1] + edge[(f"r{r + 1}c{col}", f"r{r}c{col}")])
-        vertical[col] = (down, up)
-
-    def along(col: int, r0: int, r1: int) -> float:
-        down, up = vertical[col]
-        return down[r1 - 1] - down[r0 - 1] if r1 >= r0 else up[r0 - 1] - up[r1 - 1]
-
+    start = (prev, cur)
     n_orders = len(orders)
-    enter_left = np.full((n_orders, rows + 1), INF)
-    enter_right = np.full((n_orders, rows + 1), INF)
+    enter_left = np.full((n_orders, geo.n_aisle_slots), INF)
+    enter_right = np.full((n_orders, geo.n_aisle_slots), INF)
     for k, order in enumerate(orders):
-        c, row, col = cost, start_row, start_col
+        c, state = cost, start
         for a in order:
-            c += along(col, row, a)
-            side = "L" if col == 1 else "R"
-            if side == "L":
+            e = _entry(geo.entries_from(*state), a)
+            c += e.cost
+            if e.side == 0:
                 enter_left[k, a] = c
             else:
                 enter_right[k, a] = c
-            c += geo.through[(a, side)]
-            row, col = a, lot.columns if col == 1 else 1
+            c += geo.through[(a, e.side)]
+            state = e.exit_state
     d = np.minimum(
         enter_left[:, geo.aisle] + geo.from_left, enter_right[:, geo.aisle] + geo.from_right
     )

@@ -113,24 +113,20 @@ def aisle_rank(lot: Lot, costs: CostModel | None, row: int) -> float:
 
 
 def aisles_by_rank(lot: Lot, costs: CostModel | None = None) -> list[int]:
-    """The aisles with spots, best first (ties: the lower row)."""
-    return sorted(lot.aisles, key=lambda r: (aisle_rank(lot, costs, r), r))
+    """The aisles with spots, best first (ties: the lower aisle id)."""
+    return sorted(lot.searched_aisles, key=lambda r: (aisle_rank(lot, costs, r), r))
 
 
 def next_aisle(lot: Lot, knowledge: Knowledge, move: str) -> int | None:
-    """The aisle a move leads into: its own, or the first unvisited one ahead on a connector."""
-    node = lot.nodes[move]
-    if node.kind == "spot":
-        return node.row
-    here = lot.nodes[knowledge.here]
+    """The aisle a move leads into: its own, or the nearest unvisited one the junctions ahead
+    lead into (fewest moves; ties: the lower aisle id)."""
+    aisle = lot.aisle_of(move)
+    if aisle is not None:
+        return aisle
+    if lot.nodes[move].kind == "entrance":
+        return None
     unvisited = knowledge.unvisited_aisles(lot)
-    if here.kind == "connector" and here.col == node.col and here.row != node.row:
-        step = node.row - here.row
-        ahead = sorted(
-            (a for a in unvisited if (a - node.row) * step >= 0), key=lambda a: abs(a - node.row)
-        )
-        return ahead[0] if ahead else None
-    return node.row if node.row in unvisited else None
+    return next((e.aisle for e in lot.entries(knowledge.here, move) if e.aisle in unvisited), None)
 
 
 def directions(lot: Lot, knowledge: Knowledge, costs: CostModel | None = None) -> list[str]:
@@ -145,10 +141,11 @@ def directions(lot: Lot, knowledge: Knowledge, costs: CostModel | None = None) -
     if not unvisited and lot.aisle_of(here) is None:
         return []  # the traversal is complete
     moves = []
+    here_aisle = lot.aisle_of(here)
     for move in lot.next_nodes(prev, here):
-        node = lot.nodes[move]
-        remaining = unvisited - {node.row} if node.kind == "spot" else unvisited
-        if node.kind == "spot" and node.row not in unvisited and lot.aisle_of(here) != node.row:
+        aisle = lot.aisle_of(move)
+        remaining = unvisited - {aisle} if aisle is not None else unvisited
+        if aisle is not None and aisle not in unvisited and here_aisle != aisle:
             continue  # would drive an aisle twice
         if lot.can_complete(here, move, remaining):
             moves.append(move)

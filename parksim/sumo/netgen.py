@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import re
 import shutil
 import subprocess
@@ -45,7 +46,7 @@ from functools import cached_property
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from parksim.lot import ENTRANCE, Lot, node_id
+from parksim.lot import Lot
 
 LANE_WIDTH = 3.2  # m, one lane of a two-way aisle
 STALL_WIDTH = 2.5  # m, the narrowest stall (along the aisle)
@@ -62,7 +63,14 @@ NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 HEADINGS = ("e", "w")  # the two headings of an aisle segment
 
-_NODE_EDGE = re.compile(r"^(r\d+c\d+)\.[nsew]$")
+GATE, OUTSIDE = "gate", "outside"  # junctions of the road beyond the entrance
+EXIT_LINK = "exit"  # the edge from the exit node to the gate
+
+
+def _unit(a, b) -> tuple[float, float]:
+    """Unit vector from node ``a`` to node ``b``."""
+    length = math.hypot(b.x - a.x, b.y - a.y)
+    return ((b.x - a.x) / length, (b.y - a.y) / length)
 
 
 def netconvert_binary() -> str:
@@ -123,37 +131,59 @@ class NetFiles:
 
 @dataclass(frozen=True, eq=False)
 class NetMap:
-    """Graph <-> SUMO ids and SUMO geometry of one lot (pure: derived from the lot alone)."""
+    """Graph <-> SUMO ids and SUMO geometry of one lot (pure: derived from the lot alone).
+
+    Everything is read off the lot's aisles, junctions, connections, entrance and exit; the
+    headings in edge ids (``e``/``w``/``n``/``s``) are the compass directions of the moves.
+    """
 
     lot: Lot
 
     # --- geometry ---------------------------------------------------------------------
     @cached_property
     def scale(self) -> tuple[float, float]:
+        col_gap, row_gap = self._gaps
+        return (max(1.0, STALL_WIDTH / col_gap), max(1.0, MIN_ROW_GAP / row_gap))
+
+    @cached_property
+    def _gaps(self) -> tuple[float, float]:
+        """Node spacing along the aisles and between them, as the lot was declared."""
         layout = self.lot.layout
-        return (max(1.0, STALL_WIDTH / layout.col_gap), max(1.0, MIN_ROW_GAP / layout.row_gap))
+        return (layout.col_gap, layout.row_gap)  # type: ignore[attr-defined]
 
     @property
     def segment_length(self) -> float:
         """Length of an aisle segment in SUMO (the shortest edges of the net)."""
-        return self.lot.layout.col_gap * self.scale[0]
+        return self._gaps[0] * self.scale[0]
+
+    @cached_property
+    def _end_of(self) -> dict[str, tuple[str, str]]:
+        """Aisle end junction -> (its aisle's name, the interior node next to it)."""
+        out: dict[str, tuple[str, str]] = {}
+        for aisle in self.lot.aisles:
+            out.setdefault(aisle.ends[0], (aisle.name, aisle.nodes[0]))
+            out.setdefault(aisle.ends[1], (aisle.name, aisle.nodes[-1]))
+        return out
 
     def xy(self, nid: str) -> tuple[float, float]:
-        """SUMO coordinates of a graph node (connectors: their junction on the connector lane)."""
-        node = self.lot.nodes[nid]
+        """SUMO coordinates of a graph node (aisle ends: their junction ``END_MARGIN`` beyond
+        the aisle's outer segment; the entrance: the gate)."""
+        lot = self.lot
+        node = lot.nodes[nid]
         sx, sy = self.scale
         half = self.segment_length / 2
-        cols = self.lot.columns
-        y = -node.y * sy
-        if nid == ENTRANCE:
-            corner = self.xy(self.lot.entrance_corner)
+        if nid == lot.entrance.id:
+            corner = self.xy(lot.entrance_corner)
             step = GATE_LENGTH if self.entrance_east else -GATE_LENGTH
             return (corner[0] + step, corner[1])
-        if node.col == 1:
-            return (self.lot.nodes[node_id(node.row, 2)].x * sx - half - END_MARGIN, y)
-        if node.col == cols:
-            return (self.lot.nodes[node_id(node.row, cols - 1)].x * sx + half + END_MARGIN, y)
-        return (node.x * sx, y)
+        if nid in self._end_of:
+            inner = lot.nodes[self._end_of[nid][1]]
+            ux, uy = _unit(inner, node)
+            return (
+                inner.x * sx + ux * half + ux * END_MARGIN,
+                -inner.y * sy - uy * half - uy * END_MARGIN,
+            )
+        return (node.x * sx, -node.y * sy)
 
     def spot_xy(self, spot_id: str) -> tuple[float, float]:
         """Centre of a stall: beside its node, north (``u``) or south (``d``) of the aisle."""
@@ -164,7 +194,8 @@ class NetMap:
 
     @cached_property
     def entrance_east(self) -> bool:
-        return self.lot.layout.entrance.endswith("right")
+        lot = self.lot
+        return lot.nodes[lot.entrance.id].x > lot.nodes[lot.entrance_corner].x
 
     # --- ids --------------------------------------------------------------------------
     @cached_property
@@ -174,32 +205,41 @@ class NetMap:
     def spot(self, spot_id: str):
         return self._spots[spot_id]
 
-    @staticmethod
-    def node_of_edge(edge: str) -> str | None:
+    @cached_property
+    def _arrivals(self) -> dict[str, str]:
+        """Edge id -> the graph node entering it arrives at."""
+        out = {self.lot.entrance.id: self.lot.entrance.id}
+        for a, nbrs in self.lot.neighbors.items():
+            for b in nbrs:
+                if self.lot.nodes[b].kind != "entrance":
+                    out[self.arrival_edge(a, b)] = b
+        return out
+
+    def node_of_edge(self, edge: str) -> str | None:
         """The graph node an edge arrives at; None for transit and internal edges."""
-        if edge == "entrance":
-            return ENTRANCE
-        m = _NODE_EDGE.match(edge)
-        return m[1] if m else None
+        return self._arrivals.get(edge)
 
     @staticmethod
-    def boundary(row: int, k: int) -> str:
-        """Junction between columns ``k`` and ``k+1`` of a row (the ends of aisle segments)."""
-        return f"r{row}b{k}"
+    def boundary(aisle: str, k: int) -> str:
+        """Junction after the ``k``-th segment of an aisle (the ends of aisle segments)."""
+        return f"{aisle}b{k}"
+
+    def heading(self, a: str, b: str) -> str:
+        """Compass heading of the move ``a`` -> ``b`` (lot y grows southward)."""
+        na, nb = self.lot.nodes[a], self.lot.nodes[b]
+        dx, dy = nb.x - na.x, nb.y - na.y
+        if abs(dx) >= abs(dy):
+            return "e" if dx > 0 else "w"
+        return "s" if dy > 0 else "n"
 
     def arrival_edge(self, prev: str, nid: str) -> str:
         """The SUMO edge whose entry is arriving at ``nid`` from ``prev``."""
-        if prev == ENTRANCE:
-            return f"{nid}.{'w' if self.entrance_east else 'e'}"
-        a, b = self.lot.nodes[prev], self.lot.nodes[nid]
-        if a.row == b.row:
-            return f"{nid}.{'e' if b.col > a.col else 'w'}"
-        return f"{nid}.{'s' if b.row > a.row else 'n'}"
+        return f"{nid}.{self.heading(prev, nid)}"
 
     def move_edges(self, prev: str, nid: str) -> list[str]:
         """SUMO edges driven after the arrival edge of ``prev`` to arrive at ``nid``."""
-        a = self.lot.nodes[prev]
-        if a.kind == "connector" and self.lot.nodes[nid].row == a.row:
+        lot = self.lot
+        if lot.aisle_of(prev) is None and lot.aisle_of(nid) is not None:
             return [f"{prev}-{nid}", self.arrival_edge(prev, nid)]
         return [self.arrival_edge(prev, nid)]
 
@@ -210,10 +250,9 @@ class NetMap:
     def spot_of_area(area: str) -> str:
         return area.split(".", 1)[0]
 
-    @staticmethod
-    def lane_of_area(area: str) -> str:
+    def lane_of_area(self, area: str) -> str:
         spot, heading = area.split(".", 1)
-        return f"{spot[:-1]}.{heading}_0"
+        return f"{self.spot(spot).node}.{heading}_0"
 
     def areas_on_edge(self, edge: str) -> tuple[str, ...]:
         """The parking areas beside an edge (empty unless it is an aisle segment)."""
@@ -242,50 +281,49 @@ class NetMap:
         lot = self.lot
         out = []
         half = self.segment_length / 2
-        for r in range(1, lot.rows + 1):
-            for c in (1, lot.columns):
-                out.append((node_id(r, c), *self.xy(node_id(r, c))))
-            for k in range(1, lot.columns):
+        for aisle in lot.aisles:
+            for end in aisle.ends:
+                out.append((end, *self.xy(end)))
+            span = aisle.span(0)
+            for k in range(1, len(span)):
                 x = (
-                    self.xy(node_id(r, k + 1))[0] - half
-                    if k < lot.columns - 1
-                    else (self.xy(node_id(r, k))[0] + half)
+                    self.xy(span[k])[0] - half
+                    if k < len(span) - 2
+                    else (self.xy(span[k - 1])[0] + half)
                 )
-                out.append((self.boundary(r, k), x, self.xy(node_id(r, 1))[1]))
-        gx, gy = self.xy(ENTRANCE)
-        out.append(("gate", gx, gy))
+                out.append((self.boundary(aisle.name, k), x, self.xy(aisle.ends[0])[1]))
+        gx, gy = self.xy(lot.entrance.id)
+        out.append((GATE, gx, gy))
         out.append(
-            ("outside", gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy)
+            (OUTSIDE, gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy)
         )
         return out
 
     def _edge_specs(self) -> list[tuple[str, str, str]]:
         """(edge id, from junction, to junction)."""
         lot = self.lot
-        cols = lot.columns
-        out: list[tuple[str, str, str]] = [("entrance", "outside", "gate")]
-        corner = lot.entrance_corner
-        out.append((self.arrival_edge(ENTRANCE, corner), "gate", corner))
-        out += [("exit", corner, "gate"), ("leave", "gate", "outside")]
-        for r in range(1, lot.rows + 1):
-            for c in range(2, cols):
-                west, east = self.boundary(r, c - 1), self.boundary(r, c)
-                nid = node_id(r, c)
+        entrance, corner = lot.entrance.id, lot.entrance_corner
+        out: list[tuple[str, str, str]] = [(entrance, OUTSIDE, GATE)]
+        out.append((self.arrival_edge(entrance, corner), GATE, corner))
+        out += [(EXIT_LINK, lot.exit.node, GATE), (lot.exit.id, GATE, OUTSIDE)]
+        for aisle in lot.aisles:
+            span = aisle.span(0)
+            for k in range(1, len(span) - 1):
+                west, east = self.boundary(aisle.name, k), self.boundary(aisle.name, k + 1)
+                nid = span[k]
                 out += [(f"{nid}.e", west, east), (f"{nid}.w", east, west)]
-            left, right = node_id(r, 1), node_id(r, cols)
-            first, last = self.boundary(r, 1), self.boundary(r, cols - 1)
+            left, right = aisle.ends
+            first, last = self.boundary(aisle.name, 1), self.boundary(aisle.name, len(span) - 1)
             out += [
-                (f"{left}.w", first, left),
-                (f"{left}-{node_id(r, 2)}", left, first),
-                (f"{right}.e", last, right),
-                (f"{right}-{node_id(r, cols - 1)}", right, last),
+                (self.arrival_edge(span[1], left), first, left),
+                (f"{left}-{span[1]}", left, first),
+                (self.arrival_edge(span[-2], right), last, right),
+                (f"{right}-{span[-2]}", right, last),
             ]
-            for c in (1, cols):
-                nid = node_id(r, c)
-                if r > 1:
-                    out.append((f"{nid}.s", node_id(r - 1, c), nid))
-                if r < lot.rows:
-                    out.append((f"{nid}.n", node_id(r + 1, c), nid))
+            for end in aisle.ends:
+                for prev in lot.predecessors[end]:
+                    if lot.aisle_of(prev) is None and lot.nodes[prev].kind != "entrance":
+                        out.append((self.arrival_edge(prev, end), prev, end))
         return out
 
     def plain_nodes(self) -> str:

@@ -1,0 +1,47 @@
+"""The parking lot: a graph of aisles (:mod:`.model`) and the builders that make one.
+
+:mod:`.layout` declares the paper's rectangle and :mod:`.grid` builds it.
+"""
+
+from parksim.lot.grid import ENTRANCE, EXIT, SIDES, build_grid, corner_node
+from parksim.lot.layout import CORNERS, Layout, LayoutError
+from parksim.lot.model import (
+    Aisle,
+    AisleEntry,
+    Entrance,
+    Exit,
+    Lot,
+    Node,
+    NodeKind,
+    Spot,
+    junction_entries,
+    make_lot,
+)
+
+
+def build_lot(layout: Layout) -> Lot:
+    """The lot of a declared layout (today: the paper's rectangle)."""
+    return build_grid(layout)
+
+
+__all__ = [
+    "CORNERS",
+    "ENTRANCE",
+    "EXIT",
+    "SIDES",
+    "Aisle",
+    "AisleEntry",
+    "Entrance",
+    "Exit",
+    "Layout",
+    "LayoutError",
+    "Lot",
+    "Node",
+    "NodeKind",
+    "Spot",
+    "build_grid",
+    "build_lot",
+    "corner_node",
+    "junction_entries",
+    "make_lot",
+]

@@ -1,0 +1,327 @@
+"""The lot as a graph of aisles, whatever its shape (SPEC sections 1 and 9).
+
+A :class:`Lot` is nodes with positions, the admissible moves between them, and three kinds of
+first-class objects built on the nodes:
+
+- :class:`Aisle`: an ordered chain of spot-bearing nodes between two end nodes, one-way
+  (entered at ``ends[0]`` only) or two-way. A car that turns into an aisle drives all of it.
+  Aisle ids are integers; their order is the tie-break order of the planners.
+- :class:`Entrance`: where searching cars arrive (a node of its own, leading into the lot).
+- :class:`Exit`: the node from which cars leave the lot.
+
+Every other node is a *junction* (``kind == "connector"``): driven, never searched. The moves
+are the graph's own directed connections, minus U-turns, minus turns the builder forbids, and
+never back into an entrance.
+
+Builders make lots: :mod:`parksim.lot.grid` the paper's rectangle; any other shape is a call to
+:func:`make_lot` with its aisles and connections.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Literal
+
+NodeKind = Literal["spot", "connector", "entrance"]
+State = tuple[str | None, str]  # (previous node, node): the previous node fixes the heading
+EntrySide = int  # 0: the aisle entered at ends[0], driven towards ends[1]; 1: the reverse
+
+
+@dataclass(frozen=True)
+class Node:
+    id: str
+    x: float
+    y: float
+    kind: NodeKind
+    sides: tuple[str, ...] = ()  # spot sides at this node (each one spot)
+    aisle: int | None = None  # the aisle whose interior holds this node
+
+    @property
+    def capacity(self) -> int:
+        return len(self.sides)
+
+
+@dataclass(frozen=True)
+class Spot:
+    id: str  # node id + side, e.g. "r2c3u"
+    node: str
+    side: str
+
+
+@dataclass(frozen=True)
+class Aisle:
+    """Spot-bearing nodes in driving order from ``ends[0]`` to ``ends[1]``."""
+
+    id: int
+    nodes: tuple[str, ...]
+    ends: tuple[str, str]
+    two_way: bool = True
+    name: str = ""  # a label for people and generated files (the grid: "r2")
+
+    @property
+    def sides(self) -> tuple[EntrySide, ...]:
+        """The ends it may be entered at."""
+        return (0, 1) if self.two_way else (0,)
+
+    def span(self, side: EntrySide) -> tuple[str, ...]:
+        """End, interior, other end, in the order driven when entered at ``ends[side]``."""
+        walk = (self.ends[0], *self.nodes, self.ends[1])
+        return walk if side == 0 else walk[::-1]
+
+
+@dataclass(frozen=True)
+class Entrance:
+    id: str  # the entrance node (also the name of the road cars arrive by)
+    joins: str  # the lot node it leads into
+
+
+@dataclass(frozen=True)
+class Exit:
+    id: str  # the name of the road cars leave by
+    node: str  # the lot node it leaves from
+
+
+@dataclass(frozen=True, eq=False)  # compared and hashed by identity
+class Lot:
+    """The lot's graph with its geometry, aisles, entrances, exits and movement rules."""
+
+    nodes: dict[str, Node] = field(repr=False)
+    neighbors: dict[str, tuple[str, ...]] = field(repr=False)  # directed connections
+    aisles: tuple[Aisle, ...] = field(repr=False)
+    entrances: tuple[Entrance, ...]
+    exits: tuple[Exit, ...]
+    door: tuple[float, float] = (0.0, 0.0)
+    points: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    forbidden_turns: frozenset[tuple[str, str, str]] = frozenset()  # (prev, node, next)
+    layout: object | None = None  # what a builder was given (the grid: its Layout)
+    id_hint: str = ""  # how node ids look, for error messages
+
+    # --- structure --------------------------------------------------------------------
+    @property
+    def entrance(self) -> Entrance:
+        """The entrance searching cars arrive by."""
+        return self.entrances[0]
+
+    @property
+    def exit(self) -> Exit:
+        return self.exits[0]
+
+    @property
+    def entrance_corner(self) -> str:
+        """The lot node the entrance leads into."""
+        return self.entrance.joins
+
+    @cached_property
+    def _aisle_by_id(self) -> dict[int, Aisle]:
+        return {a.id: a for a in self.aisles}
+
+    def aisle(self, aisle_id: int) -> Aisle:
+        return self._aisle_by_id[aisle_id]
+
+    @cached_property
+    def aisle_ids(self) -> tuple[int, ...]:
+        """Every aisle, spotless ones included."""
+        return tuple(sorted(self._aisle_by_id))
+
+    @cached_property
+    def spot_nodes(self) -> tuple[str, ...]:
+        """Nodes that hold at least one spot, aisle by aisle, in driving order."""
+        return tuple(n for a in self.aisles for n in a.nodes if self.nodes[n].capacity > 0)
+
+    @cached_property
+    def spots(self) -> tuple[Spot, ...]:
+        return tuple(
+            Spot(f"{nid}{side}", nid, side)
+            for nid in self.spot_nodes
+            for side in self.nodes[nid].sides
+        )
+
+    @cached_property
+    def searched_aisles(self) -> tuple[int, ...]:
+        """Aisles that hold at least one spot: the aisles a traversal must cover.
+
+        A spotless aisle is never entered: it offers nothing.
+        """
+        return tuple(sorted({self.nodes[n].aisle for n in self.spot_nodes}))  # type: ignore[type-var]
+
+    @property
+    def n_spots(self) -> int:
+        return len(self.spots)
+
+    @cached_property
+    def _capacity(self) -> dict[str, int]:
+        return {nid: node.capacity for nid, node in self.nodes.items()}
+
+    def capacity(self, nid: str) -> int:
+        return self._capacity[nid]
+
+    def aisle_of(self, nid: str) -> int | None:
+        """The aisle whose interior holds ``nid``; None for junctions and entrances."""
+        return self.nodes[nid].aisle
+
+    def aisle_nodes(self, aisle_id: int) -> tuple[str, ...]:
+        """Interior nodes of an aisle, in driving order from ``ends[0]``."""
+        return self.aisle(aisle_id).nodes
+
+    def entry_side(self, aisle_id: int, end: str) -> EntrySide:
+        return 0 if self.aisle(aisle_id).ends[0] == end else 1
+
+    def edge_length(self, a: str, b: str) -> float:
+        na, nb = self.nodes[a], self.nodes[b]
+        return math.hypot(na.x - nb.x, na.y - nb.y)
+
+    def distance_to(self, nid: str, point: tuple[float, float]) -> float:
+        node = self.nodes[nid]
+        return math.hypot(node.x - point[0], node.y - point[1])
+
+    # --- movement ---------------------------------------------------------------------
+    @cached_property
+    def predecessors(self) -> dict[str, tuple[str, ...]]:
+        into: dict[str, list[str]] = {nid: [] for nid in self.nodes}
+        for a, nbrs in self.neighbors.items():
+            for b in nbrs:
+                into[b].append(a)
+        return {k: tuple(v) for k, v in into.items()}
+
+    @cached_property
+    def _next(self) -> dict[tuple[str | None, str], tuple[str, ...]]:
+        gates = {e.id for e in self.entrances}
+        table = {}
+        for cur, nbrs in self.neighbors.items():
+            for prev in (None, *self.predecessors[cur]):
+                table[(prev, cur)] = tuple(
+                    n
+                    for n in nbrs
+                    if n != prev and n not in gates and (prev, cur, n) not in self.forbidden_turns
+                )
+        return table
+
+    def next_nodes(self, prev: str | None, cur: str) -> tuple[str, ...]:
+        """Admissible next nodes: no U-turn, no forbidden turn, never back into an entrance.
+
+        In an aisle this leaves only the node ahead.
+        """
+        return self._next[(prev, cur)]
+
+    def aisle_exit(self, prev: str | None, cur: str) -> State:
+        """The state on leaving the aisle the car is in (or the state itself off the aisles)."""
+        while self.nodes[cur].kind == "spot":
+            (nxt,) = self.next_nodes(prev, cur)
+            prev, cur = cur, nxt
+        return prev, cur
+
+    def entries(self, prev: str | None, cur: str) -> tuple[AisleEntry, ...]:
+        """Aisles enterable from a state off the aisles by driving junctions only, nearest first
+        (fewest moves; ties: the lower aisle id)."""
+        key = (prev, cur)
+        found = self._entries.get(key)
+        if found is None:
+            found = self._entries[key] = junction_entries(self, prev, cur, None)
+        return found
+
+    @cached_property
+    def _entries(self) -> dict[State, tuple[AisleEntry, ...]]:
+        return {}
+
+    @cached_property
+    def _completable(self) -> dict[tuple[State, frozenset[int]], bool]:
+        return {}
+
+    def can_complete(self, prev: str | None, cur: str, unvisited: frozenset[int]) -> bool:
+        """Whether some admissible traversal from here covers every aisle in ``unvisited``.
+
+        Exact, by depth-first search over the aisle orders (memoised per lot): enter one of
+        them by junctions only, drive it, and complete the rest from its far end.
+        """
+        if not unvisited:
+            return True
+        state = self.aisle_exit(prev, cur)
+        key = (state, unvisited)
+        found = self._completable.get(key)
+        if found is None:
+            found = any(
+                self.can_complete(*entry.exit_state, unvisited - {entry.aisle})
+                for entry in self.entries(*state)
+                if entry.aisle in unvisited
+            )
+            self._completable[key] = found
+        return found
+
+
+@dataclass(frozen=True)
+class AisleEntry:
+    """How to turn into an aisle from a state: the junction walk, then the aisle from a side."""
+
+    aisle: int
+    side: EntrySide
+    walk: tuple[str, ...]  # from the state's node to the aisle's end (both included)
+    cost: float  # running cost of ``walk``
+    exit_state: State  # the state at the aisle's far end
+
+
+def junction_entries(
+    lot: Lot,
+    prev: str | None,
+    cur: str,
+    edge_cost: Mapping[tuple[str, str], float] | None,
+) -> tuple[AisleEntry, ...]:
+    """Cheapest junction-only walks from a state to each enterable aisle (Dijkstra; with no
+    ``edge_cost`` every move costs 1). Sorted by cost, then aisle id."""
+    step: Callable[[str, str], float] = (
+        (lambda a, b: 1.0) if edge_cost is None else (lambda a, b: edge_cost[(a, b)])
+    )
+    best: dict[int, AisleEntry] = {}
+    done: set[State] = set()
+    heap: list[tuple[float, int, str | None, str, tuple[str, ...]]] = [(0.0, 0, prev, cur, (cur,))]
+    counter = 1
+    while heap:
+        cost, _, p, c, walk = heapq.heappop(heap)
+        if (p, c) in done:
+            continue
+        done.add((p, c))
+        for n in lot.next_nodes(p, c):
+            node = lot.nodes[n]
+            if node.kind == "spot":
+                aisle_id = node.aisle
+                assert aisle_id is not None
+                side = lot.entry_side(aisle_id, c)
+                if aisle_id not in best or cost < best[aisle_id].cost:
+                    span = lot.aisle(aisle_id).span(side)
+                    best[aisle_id] = AisleEntry(aisle_id, side, walk, cost, (span[-2], span[-1]))
+            elif node.kind != "entrance":
+                heapq.heappush(heap, (cost + step(c, n), counter, c, n, (*walk, n)))
+                counter += 1
+    return tuple(sorted(best.values(), key=lambda e: (e.cost, e.aisle)))
+
+
+def make_lot(
+    nodes: Iterable[Node],
+    connections: Iterable[tuple[str, str]],
+    aisles: Iterable[Aisle],
+    entrances: Iterable[Entrance],
+    exits: Iterable[Exit],
+    **extra: object,
+) -> Lot:
+    """A lot from its parts; ``connections`` are directed (a two-way link is two of them)."""
+    node_map = {n.id: n for n in nodes}
+    adjacency: dict[str, list[str]] = {nid: [] for nid in node_map}
+    for a, b in connections:
+        if b not in adjacency[a]:
+            adjacency[a].append(b)
+    aisle_list = tuple(aisles)
+    for aisle in aisle_list:
+        for nid in aisle.nodes:
+            if node_map[nid].aisle != aisle.id or node_map[nid].kind != "spot":
+                raise ValueError(f"node {nid} of aisle {aisle.id} must be a spot node of it")
+    return Lot(
+        nodes=node_map,
+        neighbors={k: tuple(v) for k, v in adjacency.items()},
+        aisles=aisle_list,
+        entrances=tuple(entrances),
+        exits=tuple(exits),
+        **extra,  # type: ignore[arg-type]
+    )
