@@ -87,7 +87,7 @@ def build_costs(lot: Lot, settings: CostSettings) -> CostModel:
         raise ValueError(
             f"costs.terminal must be one of {', '.join(TERMINAL_TERMS)} (got {settings.terminal!r})"
         )
-    points = dict(lot.layout.points)
+    points = dict(lot.points)
     if settings.target == "door":
         target = lot.door
     elif settings.target in points:

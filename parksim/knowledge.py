@@ -31,8 +31,9 @@ class Knowledge:
 
     # --- updates ----------------------------------------------------------------------
     @classmethod
-    def at_entrance(cls, counter: int) -> Knowledge:
-        return cls(counter=counter)
+    def at_entrance(cls, counter: int, entrance: str = ENTRANCE) -> Knowledge:
+        """Knowledge on arrival (``entrance``: the lot's entrance node, the grid's by default)."""
+        return cls(counter=counter, path=(entrance,))
 
     def arrive(self, node: str, free_seen: int, counter: int, time: float = 0.0) -> Knowledge:
         """The car reached ``node``, sensed ``free_seen`` free spots there and read the counter."""
@@ -88,7 +89,7 @@ class Knowledge:
         return frozenset(lot.searched_aisles) - self.visited_aisles(lot)
 
     def blocked_aisles(self, lot: Lot) -> frozenset[int]:
-        """Aisles a walk may not turn into: driven in this lap (the current one too), or spotless."""
+        """Aisles a walk may not turn into: driven in this lap (this one too), or spotless."""
         return frozenset(lot.aisle_ids) - self.unvisited_aisles(lot)
 
     def unvisited_spot_nodes(self, lot: Lot) -> tuple[str, ...]:

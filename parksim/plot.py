@@ -32,7 +32,10 @@ def _spacing(lot: Lot) -> tuple[float, float]:
         lot.edge_length(a, b)
         for a, nbrs in lot.neighbors.items()
         for b in nbrs
-        if lot.aisle_of(a) is None and lot.aisle_of(b) is None and "entrance" not in (
+        if lot.aisle_of(a) is None
+        and lot.aisle_of(b) is None
+        and "entrance"
+        not in (
             lot.nodes[a].kind,
             lot.nodes[b].kind,
         )

@@ -58,7 +58,7 @@ class AisleGeometry:
     searches: dict[tuple, Reach] = field(repr=False, default_factory=dict)
 
     # cheapest junction-only walks into each aisle, by state (see ``junction_entries``)
-    entries: dict[tuple[str | None, str], tuple[AisleEntry, ...]] = field(
+    entries: dict[tuple[str | None, str], dict[int, AisleEntry]] = field(
         repr=False, default_factory=dict
     )
 
@@ -71,12 +71,13 @@ class AisleGeometry:
         """Length of arrays indexed by aisle id."""
         return max(self.lot.aisle_ids, default=0) + 1
 
-    def entries_from(self, prev: str | None, cur: str) -> tuple[AisleEntry, ...]:
-        """Cheapest junction-only walks from a state off the aisles into each aisle."""
+    def entries_from(self, prev: str | None, cur: str) -> dict[int, AisleEntry]:
+        """Cheapest junction-only walks from a state off the aisles into each aisle, by aisle."""
         key = (prev, cur)
         found = self.entries.get(key)
         if found is None:
-            found = self.entries[key] = junction_entries(self.lot, prev, cur, self.costs.edge)
+            walks = junction_entries(self.lot, prev, cur, self.costs.edge)
+            found = self.entries[key] = {e.aisle: e for e in walks}
         return found
 
     def moves(self, cur: str, prev: str | None) -> tuple[tuple, ...]:
@@ -218,7 +219,7 @@ def _expand_chain(lot: Lot, chain: Any) -> list[str]:
     """Turn a predecessor chain into the node list, start first."""
     pieces: list[list[str]] = []
     while chain is not None:
-        kind, payload, parent = chain  # type: ignore[misc]  # (kind, payload, parent chain)
+        kind, payload, parent = chain  # (kind, payload, parent chain)
         if kind == "aisle":
             aisle, side = payload
             pieces.append(list(lot.aisle(aisle).span(side)))

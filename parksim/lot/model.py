@@ -146,7 +146,7 @@ class Lot:
 
         A spotless aisle is never entered: it offers nothing.
         """
-        return tuple(sorted({self.nodes[n].aisle for n in self.spot_nodes}))  # type: ignore[type-var]
+        return tuple(sorted({a for n in self.spot_nodes if (a := self.nodes[n].aisle) is not None}))
 
     @property
     def n_spots(self) -> int:
@@ -226,6 +226,20 @@ class Lot:
     @cached_property
     def _entries(self) -> dict[State, tuple[AisleEntry, ...]]:
         return {}
+
+    @cached_property
+    def any_order(self) -> bool:
+        """Whether every aisle with spots, driven from either end, leads by junctions alone into
+        every other one: then any order of the aisles is a traversal (true of the paper's grid)."""
+        wanted = set(self.searched_aisles)
+        for aisle_id in self.searched_aisles:
+            aisle = self.aisle(aisle_id)
+            for side in aisle.sides:
+                span = aisle.span(side)
+                reached = {e.aisle for e in self.entries(span[-2], span[-1])}
+                if not wanted - {aisle_id} <= reached:
+                    return False
+        return True
 
     @cached_property
     def _completable(self) -> dict[tuple[State, frozenset[int]], bool]:

@@ -15,13 +15,14 @@ from __future__ import annotations
 import itertools
 import math
 from collections import deque
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 
 import numpy as np
 
 from parksim.errors import InputError
 from parksim.knowledge import Knowledge
 from parksim.lot import AisleEntry, Lot
+from parksim.lot.model import State
 from parksim.routes import INF, AisleGeometry
 
 
@@ -75,15 +76,57 @@ def _first_aisles(lot: Lot, knowledge: Knowledge, unvisited: frozenset[int]) -> 
     """Aisles an order may start with, given the heading: those the junctions ahead lead into
     once the current aisle is driven (on the paper's grid, heading up or down a connector, the
     aisles at this row or ahead; just out of an aisle, not that aisle again)."""
-    state = lot.aisle_exit(knowledge.prev, knowledge.here)
-    return sorted(e.aisle for e in lot.entries(*state) if e.aisle in unvisited)
+    return [e.aisle for e in _next_entries(lot, _start_state(lot, knowledge), unvisited)]
+
+
+def _start_state(lot: Lot, knowledge: Knowledge) -> State:
+    return lot.aisle_exit(knowledge.prev, knowledge.here)
+
+
+def _next_entries(lot: Lot, state: State, remaining: frozenset[int]) -> list[AisleEntry]:
+    """Entries into aisles of ``remaining`` after which the rest can still be covered."""
+    return sorted(
+        (
+            e
+            for e in lot.entries(*state)
+            if e.aisle in remaining
+            and (lot.any_order or lot.can_complete(*e.exit_state, remaining - {e.aisle}))
+        ),
+        key=lambda e: e.aisle,
+    )
+
+
+def _orders_from(lot: Lot, state: State, remaining: frozenset[int]) -> Iterator[tuple[int, ...]]:
+    """Admissible aisle orders from a state, in lexicographic order (depth-first)."""
+    if not remaining:
+        yield ()
+        return
+    for e in _next_entries(lot, state, remaining):
+        for tail in _orders_from(lot, e.exit_state, remaining - {e.aisle}):
+            yield (e.aisle, *tail)
+
+
+def _count_from(lot: Lot, state: State, remaining: frozenset[int], memo: dict) -> int:
+    if not remaining:
+        return 1
+    key = (state, remaining)
+    if key not in memo:
+        memo[key] = sum(
+            _count_from(lot, e.exit_state, remaining - {e.aisle}, memo)
+            for e in _next_entries(lot, state, remaining)
+        )
+    return memo[key]
 
 
 def count_vehicle_actions(lot: Lot, knowledge: Knowledge) -> int:
+    """|A_v|. On a lot where every aisle leads to every other (:attr:`Lot.any_order`, the
+    paper's grid) it is the number of first aisles times (n - 1)!; elsewhere it is counted."""
     unvisited = knowledge.unvisited_aisles(lot)
     if not unvisited:
         return 1
-    return len(_first_aisles(lot, knowledge, unvisited)) * math.factorial(len(unvisited) - 1)
+    if lot.any_order:
+        return len(_first_aisles(lot, knowledge, unvisited)) * math.factorial(len(unvisited) - 1)
+    return _count_from(lot, _start_state(lot, knowledge), unvisited, {})
 
 
 def aisle_orders(lot: Lot, knowledge: Knowledge) -> list[tuple[int, ...]]:
@@ -91,6 +134,8 @@ def aisle_orders(lot: Lot, knowledge: Knowledge) -> list[tuple[int, ...]]:
     unvisited = knowledge.unvisited_aisles(lot)
     if not unvisited:
         return [()]
+    if not lot.any_order:
+        return list(_orders_from(lot, _start_state(lot, knowledge), unvisited))
     orders: list[tuple[int, ...]] = []
     for first in _first_aisles(lot, knowledge, unvisited):
         rest = sorted(unvisited - {first})
@@ -101,13 +146,29 @@ def aisle_orders(lot: Lot, knowledge: Knowledge) -> list[tuple[int, ...]]:
 def sample_aisle_orders(
     lot: Lot, knowledge: Knowledge, cap: int, rng: np.random.Generator
 ) -> list[tuple[int, ...]]:
-    """Up to ``cap`` distinct orders drawn uniformly from ``A_v`` (all of them if it is small)."""
+    """Up to ``cap`` distinct orders drawn from ``A_v`` (all of them if it is small).
+
+    Uniform where every aisle leads to every other (the paper's grid); elsewhere each next
+    aisle is drawn uniformly among those that keep the traversal completable, which favours
+    orders with fewer alternatives.
+    """
     total = count_vehicle_actions(lot, knowledge)
     if total <= cap:
         return aisle_orders(lot, knowledge)
     unvisited = knowledge.unvisited_aisles(lot)
-    firsts = _first_aisles(lot, knowledge, unvisited)
     chosen: dict[tuple[int, ...], None] = {}
+    if not lot.any_order:
+        start = _start_state(lot, knowledge)
+        while len(chosen) < cap:
+            state, remaining, drawn = start, unvisited, []
+            while remaining:
+                options = _next_entries(lot, state, remaining)
+                e = options[int(rng.integers(len(options)))]
+                drawn.append(e.aisle)
+                state, remaining = e.exit_state, remaining - {e.aisle}
+            chosen.setdefault(tuple(drawn), None)
+        return list(chosen)
+    firsts = _first_aisles(lot, knowledge, unvisited)
     while len(chosen) < cap:
         first = firsts[int(rng.integers(len(firsts)))]
         rest = np.array(sorted(unvisited - {first}), dtype=np.int64)
@@ -116,11 +177,10 @@ def sample_aisle_orders(
     return list(chosen)
 
 
-def _entry(entries: Sequence[AisleEntry], aisle: int) -> AisleEntry:
-    for e in entries:
-        if e.aisle == aisle:
-            return e
-    raise ValueError(f"aisle {aisle} cannot be entered from here")
+def _entry(entries: Mapping[int, AisleEntry], aisle: int) -> AisleEntry:
+    if aisle not in entries:
+        raise ValueError(f"aisle {aisle} cannot be entered from here")
+    return entries[aisle]
 
 
 def traversal_of_order(
@@ -137,8 +197,10 @@ def traversal_of_order(
         walk.append(nxt)
     state = (prev, walk[-1])
     for aisle in order:
-        entries = geo.entries_from(*state) if geo is not None else lot.entries(*state)
-        e = _entry(entries, aisle)
+        if geo is not None:
+            e = _entry(geo.entries_from(*state), aisle)
+        else:
+            e = _entry({x.aisle: x for x in lot.entries(*state)}, aisle)
         walk.extend(e.walk[1:])
         walk.extend(lot.aisle(aisle).span(e.side)[1:])
         state = e.exit_state
@@ -167,13 +229,14 @@ def order_costs(
             if cur in geo.index:
                 base[geo.index[cur]] = cost
     start = (prev, cur)
+    entries_from = geo.entries_from
     n_orders = len(orders)
     enter_left = np.full((n_orders, geo.n_aisle_slots), INF)
     enter_right = np.full((n_orders, geo.n_aisle_slots), INF)
     for k, order in enumerate(orders):
         c, state = cost, start
         for a in order:
-            e = _entry(geo.entries_from(*state), a)
+            e = entries_from(*state)[a]
             c += e.cost
             if e.side == 0:
                 enter_left[k, a] = c

@@ -156,8 +156,8 @@ class SecurePlanner:
                 ctx, knowledge, rng if settings.solver == "sampled" else None
             )
             groups = [t[1] for t in traversals]
-        values = group_min(per_action, groups)
-        values = {m: values.get(m, INF) for m in moves}
+        by_move = group_min(per_action, groups)
+        values = {m: by_move.get(m, INF) for m in moves}
         best = _best(values, moves)
         park = park_cost < INF and not_above(park_cost, values[best])
         return Decision(park, None if park else best, values, _finite(park_cost), approximate)

@@ -294,9 +294,7 @@ class NetMap:
                 out.append((self.boundary(aisle.name, k), x, self.xy(aisle.ends[0])[1]))
         gx, gy = self.xy(lot.entrance.id)
         out.append((GATE, gx, gy))
-        out.append(
-            (OUTSIDE, gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy)
-        )
+        out.append((OUTSIDE, gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy))
         return out
 
     def _edge_specs(self) -> list[tuple[str, str, str]]:

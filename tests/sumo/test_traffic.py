@@ -210,7 +210,7 @@ def test_sumo_reroute_in_a_lot_full_under_it_gives_up_a_patience_after_its_lap(
     assert record.error == "" and record.outcome == "no_spot"
     assert record.free_at_entry == 1 and math.isnan(record.cost)
     lap_end = first_lap_end_s(log)
-    assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in record.path}
+    assert set(sc.lot().searched_aisles) <= {sc.lot().aisle_of(n) for n in record.path}
     assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
     if arrivals_per_hour == 0:
         assert record.search_time_s == pytest.approx(lap_end + PATIENCE_S)
@@ -236,7 +236,7 @@ def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
     assert record.laps == len({k.lap_start for k in log}) and record.row()["laps"] == record.laps
     lap_end = first_lap_end_s(log)
     first_lap = [k for k in log if k.lap_start == 0][-1].path
-    assert set(sc.lot().aisles) <= {sc.lot().aisle_of(n) for n in first_lap}
+    assert set(sc.lot().searched_aisles) <= {sc.lot().aisle_of(n) for n in first_lap}
     assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
     dt = sumo_step(sc)
     assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
