@@ -23,7 +23,7 @@ from __future__ import annotations
 import heapq
 import math
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from typing import Any
 
 import numpy as np
@@ -66,7 +66,7 @@ class AisleGeometry:
     def n(self) -> int:
         return len(self.index)
 
-    @property
+    @cached_property
     def n_aisle_slots(self) -> int:
         """Length of arrays indexed by aisle id."""
         return max(self.lot.aisle_ids, default=0) + 1

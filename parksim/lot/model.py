@@ -209,10 +209,18 @@ class Lot:
 
     def aisle_exit(self, prev: str | None, cur: str) -> State:
         """The state on leaving the aisle the car is in (or the state itself off the aisles)."""
-        while self.nodes[cur].kind == "spot":
-            (nxt,) = self.next_nodes(prev, cur)
-            prev, cur = cur, nxt
-        return prev, cur
+        key = (prev, cur)
+        found = self._exits.get(key)
+        if found is None:
+            while self.nodes[cur].kind == "spot":
+                (nxt,) = self.next_nodes(prev, cur)
+                prev, cur = cur, nxt
+            found = self._exits[key] = (prev, cur)
+        return found
+
+    @cached_property
+    def _exits(self) -> dict[State, State]:
+        return {}
 
     def entries(self, prev: str | None, cur: str) -> tuple[AisleEntry, ...]:
         """Aisles enterable from a state off the aisles by driving junctions only, nearest first
