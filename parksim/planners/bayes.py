@@ -8,14 +8,18 @@ reveals ``j`` free ones with the hypergeometric probability ``C(f, j) C(U - f, m
 the Bellman equation over that belief, solved here by memoised backward induction, gives the
 policy of least expected ``J = w_r J_r + w_t J_t`` among every policy that uses only the counter
 and the spots sensed, under the movement rules every planner obeys (forward in an aisle, no
-U-turns, each aisle once per lap).
+U-turns, each aisle once per lap, only moves after which the lap can still be completed).
 
 How it is solved. Once the car turns into an aisle it drives all of it, so the decisions are
-"which aisle next" at the connectors and "park here or go on" at each free node. The value of
-turning into aisle ``a`` from side ``s`` with aisles ``D`` driven is a vector over ``f = 0..N``
-(independent of the counter, so one table per lot and costs serves every counter, cycle and
-episode: see :func:`tables`), computed node by node backwards from the aisle's far end, where
-the value is the best next aisle. Each reachable (aisle, side, driven set) is solved once.
+"which aisle next, entered at which end" off the aisles and "park here or go on" at each free
+node. Between two aisles the car drives junctions only and sees nothing, so it takes the
+cheapest junction walk to the chosen end; the choices are the (aisle, end) pairs the lot's
+moves lead to, keeping those after which every aisle left can still be driven
+(:meth:`~parksim.lot.Lot.can_complete`). The value of turning into aisle ``a`` at end ``s``
+with aisles ``D`` driven is a vector over ``f = 0..N`` (independent of the counter, so one
+table per lot and costs serves every counter, cycle and episode: see :func:`tables`), computed
+node by node backwards from the aisle's far end, where the value is the best next aisle. Each
+reachable (aisle, end, driven set) is solved once. Nothing here depends on the lot's shape.
 
 Passed free spots. A spot passed in this lap can only be reached again on a new lap, after every
 aisle has been driven; on a static lot the car never gets there without parking while ``f > 0``
@@ -26,10 +30,11 @@ stands on a node with nothing free while ``f = 0`` (the counter fell under it, i
 remaining problem is then deterministic, and bayes values each direction by the cheapest walk
 that completes the lap and drives, on the next lap, to the best free spot it passed.
 
-Limits. The table has one entry per (aisle, side, driven subset) that can be reached, so the work
-grows as ``2^R`` with ``R`` aisles to drive: exact while ``2^R x R x C`` stays under
-:data:`MAX_WORK` = 60,000 (8 aisles of 27 columns, 10 of 5; the 300-spot default lot, 6 aisles,
-needs about 10,000 and is solved in full in about 0.2 s, then read from the table). The table
+Limits. The table has one entry per (aisle, end, driven subset) that can be reached, so the work
+grows as ``2^R`` with ``R`` aisles to drive: exact while ``2^R x R x L`` stays under
+:data:`MAX_WORK` = 60,000, ``L`` being the nodes of the longest aisle, its two ends included
+(8 aisles of 27 nodes, 10 of 5; the 300-spot default lot, 6 aisles of 27, needs about 10,000
+and is solved in full in about 0.2 s, then read from the table). The table
 holds one vector of ``N + 1`` floats per aisle node state, so memory grows the same way. Beyond
 it bayes falls back to the ``expected`` values (the average reply of one look-ahead per
 direction) and flags the decision ``approximate``, as secure does when it samples.
@@ -37,6 +42,7 @@ direction) and flags the decision ``approximate``, as secure does when it sample
 
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -45,14 +51,16 @@ import numpy as np
 
 from parksim.costs import CostModel
 from parksim.knowledge import Knowledge
-from parksim.lot import ENTRANCE, Lot
+from parksim.lot import Lot
+from parksim.lot.model import EntrySide
 from parksim.planners.base import Decision, PlanContext, directions, not_above
 from parksim.planners.worst_case import expected_guarded
 from parksim.routes import INF, reach
 
-MAX_WORK = 60_000  # 2^R x R x C node steps: above this the exact table is not built
+MAX_WORK = 60_000  # 2^R x R x L node steps: above this the exact table is not built
 
-Entry = tuple[int, str, float]  # (aisle row, side "L"/"R" it is entered from, connector cost)
+Entry = tuple[int, EntrySide, float]  # (aisle, end it is entered at, junction walk's cost)
+Junction = tuple[str, str | None]  # (node off the aisles, previous node)
 
 
 @lru_cache(maxsize=1024)
@@ -82,67 +90,98 @@ class BayesTables:
     lot: Lot
     costs: CostModel
     n: int  # spots in the lot: vectors run over f = 0..n
-    entered: dict[tuple[int, str, frozenset[int]], np.ndarray] = field(default_factory=dict)
+    entered: dict[tuple[int, EntrySide, frozenset[int]], np.ndarray] = field(default_factory=dict)
     inside: dict[tuple[str, str, frozenset[int]], np.ndarray] = field(default_factory=dict)
     exits: dict[tuple[str, str | None, frozenset[int]], np.ndarray] = field(default_factory=dict)
     lap_ends: dict[tuple, dict[tuple[str, str], float]] = field(default_factory=dict)
+    walks: dict[Junction, dict[tuple[int, EntrySide], float]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         lot = self.lot
-        self.aisle_set = frozenset(lot.aisles)
+        self.aisle_set = frozenset(lot.searched_aisles)
         self.aisle_capacity = {
-            a: sum(lot.capacity(x) for x in lot.aisle_nodes(a)) for a in lot.aisles
+            a: sum(lot.capacity(x) for x in lot.aisle_nodes(a)) for a in lot.searched_aisles
         }
         self.no_spot = np.full(self.n + 1, INF)
 
-    # --- movement on the connectors --------------------------------------------------
+    # --- movement off the aisles -----------------------------------------------------
     def entries(self, node: str, prev: str | None, driven: frozenset[int]) -> list[Entry]:
-        """Aisles the car can turn into next from connector state (``prev`` -> ``node``)."""
-        lot, edge = self.lot, self.costs.edge
+        """Aisle ends the car can turn in at next from junction state (``prev`` -> ``node``),
+        with the cheapest junction walk to each: aisles with spots not yet driven, after which
+        the rest can still be driven."""
+        lot = self.lot
+        left = self.aisle_set - driven
         out: list[Entry] = []
-        stack = [(node, prev, 0.0)]
-        while stack:
-            cur, p, cost = stack.pop()
-            side = "L" if lot.nodes[cur].col == 1 else "R"
-            for nxt in lot.next_nodes(p, cur):
-                kind = lot.nodes[nxt].kind
-                if kind == "spot":
-                    row = lot.nodes[nxt].row
-                    if row in self.aisle_set and row not in driven:
-                        out.append((row, side, cost))
-                elif kind == "connector":
-                    stack.append((nxt, cur, cost + edge[(cur, nxt)]))
+        for (aisle, side), cost in self._junction_walks(node, prev).items():
+            if aisle not in left:
+                continue
+            if not lot.any_order:
+                span = lot.aisle(aisle).span(side)
+                if not lot.can_complete(span[-2], span[-1], left - {aisle}):
+                    continue
+            out.append((aisle, side, cost))
         return out
 
+    def _junction_walks(self, node: str, prev: str | None) -> dict[tuple[int, EntrySide], float]:
+        """Least running cost over junctions only to the end of each (aisle, end) enterable."""
+        key = (node, prev)
+        found = self.walks.get(key)
+        if found is not None:
+            return found
+        lot, edge = self.lot, self.costs.edge
+        best: dict[tuple[int, EntrySide], float] = {}
+        done: set[tuple[str | None, str]] = set()
+        heap: list[tuple[float, int, str | None, str]] = [(0.0, 0, prev, node)]
+        counter = 1
+        while heap:
+            cost, _, p, cur = heapq.heappop(heap)
+            if (p, cur) in done:
+                continue
+            done.add((p, cur))
+            for nxt in lot.next_nodes(p, cur):
+                aisle = lot.aisle_of(nxt)
+                if aisle is not None:
+                    turn = (aisle, lot.entry_side(aisle, cur))
+                    best[turn] = min(best.get(turn, INF), cost)
+                elif lot.nodes[nxt].kind == "connector":
+                    heapq.heappush(heap, (cost + edge[(cur, nxt)], counter, cur, nxt))
+                    counter += 1
+        self.walks[key] = best
+        return best
+
     def connector_value(self, node: str, prev: str | None, driven: frozenset[int]) -> np.ndarray:
-        """Expected cost to go from connector state (``prev`` -> ``node``), per f."""
+        """Expected cost to go from junction state (``prev`` -> ``node``), per f."""
         key = (node, prev, driven)
         found = self.exits.get(key)
         if found is not None:
             return found
         w_r = self.costs.w_running
         best = self.no_spot
-        for row, side, cost in self.entries(node, prev, driven):
-            best = np.minimum(best, w_r * cost + self.aisle_value(row, side, driven))
+        for aisle, side, cost in self.entries(node, prev, driven):
+            best = np.minimum(best, w_r * cost + self.aisle_value(aisle, side, driven))
         self.exits[key] = best
         return best
 
     # --- the aisles ------------------------------------------------------------------
-    def aisle_value(self, row: int, side: str, driven: frozenset[int]) -> np.ndarray:
-        """Expected cost to go from the connector at the ``side`` end of ``row``, turning in."""
-        key = (row, side, driven)
+    def aisle_value(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
+        """Expected cost to go from the end ``side`` of ``aisle``, turning in."""
+        key = (aisle, side, driven)
         found = self.entered.get(key)
         if found is None:
-            conn = self.lot.connector(row, side)  # type: ignore[arg-type]
-            first = self._span(row, side)[0]
-            found = self.costs.w_running * self.costs.edge[(conn, first)]
-            found = found + self.node_value(first, conn, driven)
-            self.entered[key] = found
+            end, first = self.lot.aisle(aisle).span(side)[:2]
+            step = self.costs.w_running * self.costs.edge[(end, first)]
+            found = self.entered[key] = step + self.node_value(first, end, driven)
         return found
 
-    def _span(self, row: int, side: str) -> list[str]:
-        nodes = list(self.lot.aisle_nodes(row))
-        return nodes if side == "L" else nodes[::-1]
+    def _heading(self, node: str, prev: str) -> tuple[str, ...]:
+        """The span of ``node``'s aisle in the direction of a car that came from ``prev``."""
+        aisle_id = self.lot.aisle_of(node)
+        assert aisle_id is not None, node
+        aisle = self.lot.aisle(aisle_id)
+        forward = aisle.span(0)
+        if forward[forward.index(node) - 1] == prev:
+            return forward
+        return aisle.span(1)
 
     def node_value(self, node: str, prev: str, driven: frozenset[int]) -> np.ndarray:
         """Expected cost to go on arriving at aisle node ``node`` (its spots not yet seen).
@@ -155,14 +194,13 @@ class BayesTables:
         if found is not None:
             return found
         lot, costs = self.lot, self.costs
-        row = lot.nodes[node].row
-        eastward = lot.nodes[prev].col < lot.nodes[node].col
-        span = self._span(row, "L" if eastward else "R")
+        walk = self._heading(node, prev)
+        entry_end, span, exit_end = walk[0], list(walk[1:-1]), walk[-1]
         start = span.index(node)
-        entry_conn = lot.connector(row, "L" if eastward else "R")
-        exit_conn = lot.connector(row, "R" if eastward else "L")
-        prevs = [entry_conn, *span[:-1]]
-        after = driven | {row}
+        prevs = [entry_end, *span[:-1]]
+        aisle = lot.aisle_of(node)
+        assert aisle is not None, node
+        after = driven | {aisle}
         # resume from the nearest node further on whose value is known, else from the far end
         known = next(
             (i for i in range(start + 1, len(span)) if (span[i], prevs[i], driven) in self.inside),
@@ -170,8 +208,8 @@ class BayesTables:
         )
         if known is None:
             last = len(span) - 1
-            go_on = costs.w_running * costs.edge[(span[last], exit_conn)] + self.connector_value(
-                exit_conn, span[last], after
+            go_on = costs.w_running * costs.edge[(span[last], exit_end)] + self.connector_value(
+                exit_end, span[last], after
             )
         else:
             last = known - 1
@@ -212,9 +250,11 @@ def tables(lot: Lot, costs: CostModel) -> BayesTables:
 
 
 def exact_work(lot: Lot, knowledge: Knowledge) -> int:
-    """Node steps the exact table may need from here: 2^R x R x C for R aisles still to drive."""
+    """Node steps the exact table may need from here: 2^R x R x L for R aisles still to drive,
+    L the nodes of the longest aisle (its ends included)."""
     left = len(knowledge.unvisited_aisles(lot))
-    return (2**left) * max(1, left) * lot.columns
+    longest = max((len(lot.aisle(a).span(0)) for a in lot.searched_aisles), default=0)
+    return (2**left) * max(1, left) * longest
 
 
 def _lap_ends(
@@ -228,14 +268,11 @@ def _lap_ends(
     lot, edge = tab.lot, tab.costs.edge
     ends: dict[tuple[str, str], float] = {}
     if driven >= tab.aisle_set:
-        ends[(node, prev or ENTRANCE)] = 0.0
-    for row, side, cost in tab.entries(node, prev, driven):
-        span = tab._span(row, side)
-        conn = lot.connector(row, side)  # type: ignore[arg-type]
-        exit_conn = lot.connector(row, "R" if side == "L" else "L")  # type: ignore[arg-type]
-        walk = [conn, *span, exit_conn]
+        ends[(node, prev or lot.entrance.id)] = 0.0
+    for aisle, side, cost in tab.entries(node, prev, driven):
+        walk = lot.aisle(aisle).span(side)
         through = sum(edge[(a, b)] for a, b in zip(walk, walk[1:], strict=False))
-        for end, more in _lap_ends(tab, exit_conn, span[-1], driven | {row}).items():
+        for end, more in _lap_ends(tab, walk[-1], walk[-2], driven | {aisle}).items():
             ends[end] = min(ends.get(end, INF), cost + through + more)
     tab.lap_ends[key] = ends
     return ends
@@ -252,13 +289,14 @@ def _second_lap_values(
     if not passed:
         return values
     idx = np.array([geo.index[n] for n in passed])
-    spotless = frozenset(range(1, lot.rows + 1)) - frozenset(lot.aisles)
+    spotless = frozenset(lot.aisle_ids) - frozenset(lot.searched_aisles)
     for move in moves:
         driven = knowledge.visited_aisles(lot)
         base, node, prev = costs.edge[(knowledge.here, move)], move, knowledge.here
-        if lot.nodes[move].kind == "spot":  # drive the rest of this aisle first
-            driven |= {lot.nodes[move].row}
-            while lot.nodes[node].kind == "spot":
+        aisle = lot.aisle_of(move)
+        if aisle is not None:  # drive the rest of this aisle first
+            driven |= {aisle}
+            while lot.aisle_of(node) is not None:
                 (nxt,) = lot.next_nodes(prev, node)
                 base += costs.edge[(node, nxt)]
                 prev, node = node, nxt
@@ -310,14 +348,14 @@ class BayesPlanner:
         tab = tables(lot, costs)
         here = knowledge.here
         driven = knowledge.visited_aisles(lot)
-        row = lot.aisle_of(here)
+        here_aisle = lot.aisle_of(here)
         out: dict[str, float] = {}
         for move in moves:
             step = costs.w_running * costs.edge[(here, move)]
-            node = lot.nodes[move]
-            if node.kind == "spot" and row == node.row:  # on along the current aisle
-                value = tab.node_value(move, here, driven - {row})
-            elif node.kind == "spot":  # turning into a new aisle
+            aisle = lot.aisle_of(move)
+            if aisle is not None and aisle == here_aisle:  # on along the current aisle
+                value = tab.node_value(move, here, driven - {aisle})
+            elif aisle is not None:  # turning into a new aisle
                 value = tab.node_value(move, here, driven)
             else:
                 value = tab.connector_value(move, here, driven)
@@ -332,6 +370,6 @@ def _finite(value: float) -> float | None:
 def expected_cost_at_entrance(ctx: PlanContext, counter: int) -> float:
     """bayes's expected J from the entrance with ``counter`` free spots (the table's value)."""
     planner = BayesPlanner(ctx)
-    knowledge = Knowledge.at_entrance(counter)
+    knowledge = Knowledge.at_entrance(counter, ctx.lot.entrance.id)
     moves = directions(ctx.lot, knowledge, ctx.costs)
     return min(planner.expected_values(knowledge, moves, counter).values())
