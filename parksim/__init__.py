@@ -1,3 +1,28 @@
-"""parksim: game-theoretic parking search with limited lot information."""
+"""parksim: game-theoretic parking search with limited lot information.
+
+``parksim.load``, ``parksim.run`` and ``parksim.sweep`` (:mod:`parksim.api`) are imported when
+first used, so ``import parksim`` stays cheap.
+"""
+
+from __future__ import annotations
+
+from typing import Any
 
 __version__ = "0.1.0"
+
+_API = ("load", "run", "sweep", "plan", "execute")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _API:
+        from parksim import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'parksim' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_API])
+
+
+__all__ = ["__version__", *_API]

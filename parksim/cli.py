@@ -55,13 +55,6 @@ def _summary(record) -> str:
     return "\n".join(lines)
 
 
-def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
-    from parksim.planners import strategy
-
-    where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
-    strategy(args.strategy or scenario.strategy, args.backend, where)
-
-
 def _tracer(args: argparse.Namespace, scenario):
     """Print each decision: where, what was sensed, the counter, n_a, and the values."""
     if args.backend != "graph":
@@ -83,8 +76,8 @@ def _tracer(args: argparse.Namespace, scenario):
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from parksim.episode import run_episode
-    from parksim.planners import SOLVERS
+    from parksim.api import run
+    from parksim.planners import SOLVERS, strategy
     from parksim.planners.actions import ActionSpaceTooLarge
     from parksim.safety import MAX_SEED, UnsafeInput, check_display, check_plot_path
     from parksim.scenario import load_scenario
@@ -101,7 +94,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.solver is not None and args.solver not in SOLVERS:
         raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
-    _check_run_strategy(args, scenario)
+    where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
+    strategy(args.strategy or scenario.strategy, args.backend, where)
     if args.backend == "sumo":
         from parksim.saturation import scenario_warnings
 
@@ -111,9 +105,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.trace:
         options["on_decision"] = _tracer(args, scenario)
     try:
-        record = run_episode(
-            scenario, args.strategy, args.seed, args.backend, args.solver, **options
-        )
+        record = run(scenario, args.strategy, args.seed, args.backend, args.solver, **options)
     except ActionSpaceTooLarge as err:
         where = "--solver" if args.solver else f"{scenario.source}: planner.solver"
         raise BadInput(f"{where}: 'enumerate' cannot run this lot: {err}") from None

@@ -10,36 +10,37 @@ from parksim.episode import BACKENDS
 
 
 def _plan(args: argparse.Namespace):
+    from parksim.api import plan
     from parksim.cli import BadInput
-    from parksim.experiments.plan import PlanError, plan_sweep
+    from parksim.experiments.plan import PlanError
     from parksim.experiments.preflight import check_plan
 
     try:
-        plan = plan_sweep(
+        planned = plan(
             args.scenario,
             strategies=args.strategies,
             seeds=args.seeds,
-            occupancies=args.occupancy,
+            occupancy=args.occupancy,
             backend=args.backend,
             workers=args.workers,
             scheduler=args.scheduler,
             solver=args.solver,
             batch_size=args.batch,
         )
-        check_plan(plan)
-        return plan
+        check_plan(planned)
+        return planned
     except PlanError as err:
         raise BadInput(str(err)) from None
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    from parksim.api import execute
     from parksim.cli import BadInput
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.outputs import check_sweep_outputs
     from parksim.experiments.preflight import EXIT_FAILED, check_sweep_args
     from parksim.experiments.store import ResultsError, ResultsWriteFailed
     from parksim.experiments.summary import format_table, write_summary
-    from parksim.experiments.sweep import run_sweep
 
     if args.resume and args.overwrite:
         raise BadInput("--resume and --overwrite: choose one")
@@ -50,7 +51,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     print(plan.describe(), file=sys.stderr)
     try:
         check_sweep_outputs(args.out, args.resume, args.overwrite, plots=not args.no_plot)
-        report = run_sweep(
+        report = execute(
             plan,
             args.out,
             resume=args.resume,

@@ -1,0 +1,166 @@
+"""parksim from Python: load a scenario, run one episode, run a sweep into a DataFrame.
+
+The command line calls these same functions, so a notebook and ``parksim sweep`` give the same
+rows::
+
+    import parksim
+    scenario = parksim.load("scenarios/default.toml")
+    record = parksim.run(scenario, strategy="guarded", seed=3, backend="sumo")
+    frame = parksim.sweep(scenario, strategies=["guarded", "prudent"], seeds=10)
+    frame.groupby("strategy")["cost"].mean()
+"""
+
+from __future__ import annotations
+
+import hashlib
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from parksim.errors import InputError
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from parksim.experiments.plan import SweepPlan
+    from parksim.experiments.sweep import SweepReport
+    from parksim.record import EpisodeResult
+    from parksim.scenario import Scenario
+
+
+def load(path: str | Path) -> Scenario:
+    """Read and validate a scenario file (:class:`parksim.scenario.ScenarioError` if bad)."""
+    from parksim.scenario import load_scenario
+
+    return load_scenario(path)
+
+
+def _scenario(scenario: Any) -> Scenario:
+    if isinstance(scenario, (str, Path)):
+        return load(scenario)
+    return scenario
+
+
+def run(
+    scenario: Any,
+    strategy: str | None = None,
+    seed: int = 0,
+    backend: str = "graph",
+    solver: str | None = None,
+    **options: Any,
+) -> EpisodeResult:
+    """One episode of one searching vehicle: its record (:class:`parksim.record.EpisodeResult`).
+
+    ``scenario`` is a path or a loaded scenario; ``strategy`` defaults to the scenario's.
+    ``options`` go to the backend (e.g. ``gui=True``, ``sumo_output=...`` on SUMO).
+    """
+    from parksim.episodes import run_episode
+    from parksim.planners import strategy as strategy_spec
+    from parksim.safety import MAX_SEED
+
+    loaded = _scenario(scenario)
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        raise InputError(f"seed: expected a whole number in [0, 2**63), got {seed!r}")
+    name = strategy or loaded.strategy
+    where = "strategy" if strategy else f"{loaded.source}: planner.strategy"
+    strategy_spec(name, backend, where)
+    return run_episode(loaded, name, seed, backend, solver, **options)
+
+
+def _source_path(scenario: Any) -> Path:
+    """The file a sweep reads (its workers parse the file's bytes, hash and all)."""
+    if isinstance(scenario, (str, Path)):
+        return Path(scenario)
+    path = Path(scenario.source)
+    if not path.is_file():
+        raise InputError(f"sweep: the scenario was not loaded from a file ({scenario.source})")
+    if hashlib.sha256(path.read_bytes()).hexdigest() != scenario.digest:
+        raise InputError(
+            f"sweep: {path} changed since it was loaded (or the scenario was modified in"
+            " code); pass the file's path"
+        )
+    return path
+
+
+def plan(
+    scenario: Any,
+    strategies: Sequence[str] | str | None = None,
+    seeds: str | int | Sequence[int] | None = None,
+    occupancy: Sequence[float] | str | None = None,
+    backend: str | None = None,
+    workers: int | None = None,
+    solver: str | None = None,
+    scheduler: str | None = None,
+    batch_size: int | None = None,
+) -> SweepPlan:
+    """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given."""
+    from parksim.experiments.plan import plan_sweep
+
+    if seeds is not None and not isinstance(seeds, (str, int)):
+        seeds = ",".join(str(int(s)) for s in seeds)
+    return plan_sweep(
+        _source_path(scenario),
+        strategies=strategies,
+        seeds=seeds,
+        occupancies=occupancy,
+        backend=backend,
+        workers=workers,
+        scheduler=scheduler,
+        solver=solver,
+        batch_size=batch_size,
+    )
+
+
+def execute(
+    sweep_plan: SweepPlan,
+    out: str | Path,
+    resume: bool = False,
+    overwrite: bool = False,
+    retry_errors: bool = False,
+    progress: bool | None = None,
+) -> SweepReport:
+    """Run a planned sweep into the CSV ``out`` (what ``parksim sweep`` does)."""
+    from parksim.experiments.sweep import run_sweep
+
+    return run_sweep(
+        sweep_plan,
+        out,
+        resume=resume,
+        overwrite=overwrite,
+        retry_errors=retry_errors,
+        progress=progress,
+    )
+
+
+def sweep(
+    scenario: Any,
+    strategies: Sequence[str] | str | None = None,
+    seeds: str | int | Sequence[int] | None = None,
+    occupancy: Sequence[float] | str | None = None,
+    backend: str | None = None,
+    workers: int | None = None,
+    solver: str | None = None,
+    out: str | Path | None = None,
+    overwrite: bool = False,
+    progress: bool = False,
+) -> pd.DataFrame:
+    """Strategies x occupancies x seeds: one row per episode, the sweep CSV's columns.
+
+    Settings not given come from the scenario's ``[sweep]`` section. With ``out`` the CSV is
+    also written there (refused if it exists, unless ``overwrite``); without, it lives in a
+    temporary folder only.
+    """
+    from parksim.experiments.store import read_results
+
+    sweep_plan = plan(scenario, strategies, seeds, occupancy, backend, workers, solver)
+    if out is not None:
+        execute(sweep_plan, out, overwrite=overwrite, progress=progress)
+        return read_results(out)
+    with tempfile.TemporaryDirectory(prefix="parksim-sweep-") as tmp:
+        path = Path(tmp) / "sweep.csv"
+        execute(sweep_plan, path, progress=progress)
+        return read_results(path)
+
+
+__all__ = ["execute", "load", "plan", "run", "sweep"]

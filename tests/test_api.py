@@ -1,0 +1,95 @@
+"""The Python API: ``parksim.load``, ``parksim.run``, ``parksim.sweep`` give what the CLI gives."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+import parksim
+from parksim.errors import InputError
+from parksim.experiments.store import DETERMINISTIC_COLUMNS, read_results
+from parksim.record import COLUMNS
+from tests.conftest import ROOT, SCENARIOS
+from tests.experiments.sweep_support import SMALL_SCENARIO
+
+
+def test_import_parksim_does_not_import_the_machinery():
+    heavy = "('parksim.', 'pandas', 'numpy')"
+    code = f"import sys, parksim; print(sorted(m for m in sys.modules if m.startswith({heavy})))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
+def test_run_returns_the_episode_record(paper_iva):
+    record = parksim.run(SCENARIOS / "paper_iva.toml", strategy="guarded", seed=0)
+    assert record.parked_node == "r2c3" and record.cost == pytest.approx(29.36, abs=0.01)
+    again = parksim.run(paper_iva, strategy="guarded")
+    assert again.path == record.path
+
+
+def test_run_refuses_a_strategy_the_backend_lacks():
+    with pytest.raises(InputError, match="sumo-reroute"):
+        parksim.run(SCENARIOS / "paper_iva.toml", strategy="sumo-reroute", backend="graph")
+
+
+def test_the_apis_dataframe_equals_the_csv_of_the_same_sweep(tmp_path: Path):
+    scenario = tmp_path / "small.toml"
+    scenario.write_text(SMALL_SCENARIO, encoding="utf-8")
+    out = tmp_path / "cli.csv"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "parksim.cli",
+            "sweep",
+            str(scenario),
+            "--strategies",
+            "guarded,prudent",
+            "--seeds",
+            "0..3",
+            "--occupancy",
+            "0.8",
+            "--workers",
+            "1",
+            "--out",
+            str(out),
+            "--no-plot",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    )
+    frame = parksim.sweep(
+        parksim.load(scenario),
+        strategies=["guarded", "prudent"],
+        seeds=range(4),
+        occupancy=[0.8],
+        workers=1,
+    )
+    assert list(frame.columns) == list(COLUMNS) and len(frame) == 8
+    cols = list(DETERMINISTIC_COLUMNS)
+    pd.testing.assert_frame_equal(frame[cols], read_results(out)[cols])
+
+
+def test_sweep_with_out_writes_the_csv_and_never_overwrites_it(tmp_path: Path):
+    scenario = tmp_path / "small.toml"
+    scenario.write_text(SMALL_SCENARIO, encoding="utf-8")
+    out = tmp_path / "api.csv"
+    frame = parksim.sweep(scenario, strategies="meek", seeds=2, occupancy="0.5", workers=1, out=out)
+    pd.testing.assert_frame_equal(frame, read_results(out))
+    with pytest.raises(InputError):
+        parksim.sweep(scenario, strategies="meek", seeds=2, occupancy="0.5", workers=1, out=out)
+
+
+def test_sweep_refuses_a_scenario_changed_since_it_was_loaded(tmp_path: Path):
+    scenario = tmp_path / "small.toml"
+    scenario.write_text(SMALL_SCENARIO, encoding="utf-8")
+    loaded = parksim.load(scenario)
+    scenario.write_text(SMALL_SCENARIO.replace("0..5", "0..2"), encoding="utf-8")
+    with pytest.raises(InputError, match="changed since it was loaded"):
+        parksim.sweep(loaded)
