@@ -63,6 +63,10 @@ class EpisodeResult:
     # laps driven: 1, plus one for each new lap the ego began after driving every aisle without
     # parking (only in SUMO with moving traffic; a static lot ends at the first lap's end)
     laps: int = column(1, lambda f: f.log.laps)
+    # the ego's CO2 and fuel from the gate to the stop, by SUMO's emission model (its vehicle
+    # type's emission class, HBEFA4 by default); empty on the graph backend
+    co2_g: float = column(math.nan, lambda f: f.log.co2_g, "grams of CO2, gate to stop (SUMO)")
+    fuel_g: float = column(math.nan, lambda f: f.log.fuel_g, "grams of fuel, gate to stop (SUMO)")
     planner_ms_mean: float = column(0.0, lambda f: f.planner_ms_mean)
     planner_ms_max: float = column(0.0, lambda f: f.planner_ms_max)
     approximate: bool = column(False, lambda f: f.log.approximate)

@@ -48,6 +48,10 @@ class SearchLog:
     approximate: bool = False
     error: str = ""
     lap_done_at: float | None = None  # when the first lap was complete without parking
+    # grams emitted from the gate to the stop, by SUMO's emission model (NaN where a backend
+    # has none, e.g. the graph)
+    co2_g: float = math.nan
+    fuel_g: float = math.nan
     done: bool = False
 
     def entered(self, node: str) -> bool:

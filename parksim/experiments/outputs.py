@@ -1,8 +1,8 @@
 """Which files a sweep writes, and whether it may replace them.
 
-A sweep ``X.csv`` writes ``X.csv``, ``X.summary.csv``, ``X.distributions.png`` and
-``X.occupancy.png``. The rule is one for all four: a file that exists is replaced only with
-consent (``--resume`` or ``--overwrite``; ``parksim plot`` asks for its side files by its
+A sweep ``X.csv`` writes ``X.csv``, ``X.summary.csv``, ``X.distributions.png``,
+``X.occupancy.png`` and, for SUMO rows, ``X.emissions.png``. The rule is one for all: a file
+that exists is replaced only with consent (``--resume`` or ``--overwrite``; ``parksim plot`` asks for its side files by its
 nature), and even then only if it is a file parksim writes (the sweep header, the summary
 header, a PNG image). Anything else (a user's data, a scenario) is refused, untouched.
 """
@@ -19,6 +19,7 @@ SIDE_SUFFIXES = {
     ".summary.csv": "a parksim summary",
     ".distributions.png": "a PNG picture",
     ".occupancy.png": "a PNG picture",
+    ".emissions.png": "a PNG picture",
 }
 NEVER_OUT = (".toml", ".json", ".py", ".xml")
 

@@ -5,6 +5,8 @@
   the white diamond is the mean.
 - ``NAME.occupancy.png``: mean regret against occupancy, one line per strategy, bars the 95%
   t-interval (left); the share of episodes that parked (right).
+- ``NAME.emissions.png`` (SUMO rows only): CO2 (top) and fuel (bottom) from the gate to the
+  stop, one box per strategy, one column per occupancy.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ def plot_paths(results: str | Path) -> dict[str, Path]:
     return {
         "distributions": results.with_name(results.stem + ".distributions.png"),
         "occupancy": results.with_name(results.stem + ".occupancy.png"),
+        "emissions": results.with_name(results.stem + ".emissions.png"),
     }
 
 
@@ -46,21 +49,50 @@ def _name(strategy: str, solver: str, with_solver: bool) -> str:
     return f"{strategy} [{solver}]" if with_solver and solver else strategy
 
 
+ROW_LABELS = {
+    "cost": "cost J (parked episodes)",
+    "regret": "regret = cost - oracle cost",
+    "co2_g": "CO2, gate to stop (g)",
+    "fuel_g": "fuel, gate to stop (g)",
+}
+
+
 def plot_distributions(frame: pd.DataFrame, out: Path) -> Path:
-    parked = frame[frame["outcome"] == "parked"]
+    """Cost and regret of the parked episodes."""
+    return plot_boxes(
+        frame[frame["outcome"] == "parked"],
+        frame,
+        ("cost", "regret"),
+        f"Cost and regret per strategy: {_label(frame)}",
+        out,
+    )
+
+
+def plot_emissions(frame: pd.DataFrame, out: Path) -> Path:
+    """CO2 and fuel of every episode that ran (what the search emitted, parked or not)."""
+    ran = frame[(frame["outcome"] != "error") & frame["co2_g"].notna()]
+    return plot_boxes(
+        ran, frame, ("co2_g", "fuel_g"), f"Emissions of the search: {_label(ran)}", out
+    )
+
+
+def plot_boxes(
+    rows: pd.DataFrame, frame: pd.DataFrame, metrics: tuple[str, ...], title: str, out: Path
+) -> Path:
+    """One box per strategy (those of ``frame``), a row per metric, a column per occupancy."""
     strategies = _strategy_names(frame)
     with_solver = len({s for s, _ in strategies}) < len(strategies)
     occupancies = sorted(frame["occupancy"].unique())
     fig, axes = plt.subplots(
-        2,
+        len(metrics),
         len(occupancies),
         figsize=(max(6.0, 4.2 * len(occupancies)), 8),
         sharey="row",
         squeeze=False,
     )
     for col, occ in enumerate(occupancies):
-        here = parked[parked["occupancy"] == occ]
-        for row, metric in enumerate(("cost", "regret")):
+        here = rows[rows["occupancy"] == occ]
+        for row, metric in enumerate(metrics):
             ax = axes[row][col]
             data = [
                 here[(here["strategy"] == s) & (here["solver"] == v)][metric].dropna().to_numpy()
@@ -87,12 +119,8 @@ def plot_distributions(frame: pd.DataFrame, out: Path) -> Path:
             if row == 0:
                 ax.set_title(f"occupancy {occ:g}")
             if col == 0:
-                ax.set_ylabel(
-                    "cost J (parked episodes)"
-                    if metric == "cost"
-                    else "regret = cost - oracle cost"
-                )
-    fig.suptitle(f"Cost and regret per strategy: {_label(frame)}")
+                ax.set_ylabel(ROW_LABELS[metric])
+    fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -139,10 +167,13 @@ def plot_results(results: str | Path) -> list[Path]:
     if frame.empty:
         return []
     try:
-        return [
+        written = [
             plot_distributions(frame, paths["distributions"]),
             plot_occupancy(frame, paths["occupancy"]),
         ]
+        if frame["co2_g"].notna().any():
+            written.append(plot_emissions(frame, paths["emissions"]))
+        return written
     except OSError as err:  # a folder there, no room, no permission
         plt.close("all")
         raise ResultsError(

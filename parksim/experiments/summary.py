@@ -6,7 +6,8 @@ The paired difference of cost against prudent is the t-interval of the per-seed 
 (same scenario, occupancy and seed; both episodes parked).
 
 Which episodes count: error rows are left out of everything (and counted). cost, regret and
-walk_m exist for parked episodes only; drive_m and search_time_s cover every episode that ran.
+walk_m exist for parked episodes only; drive_m, search_time_s and the emissions (co2_g, fuel_g:
+SUMO only) cover every episode that ran.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from scipy import stats
 from parksim.experiments.store import ResultsError, read_results
 
 BASELINE = "prudent"
-METRICS = ("cost", "regret", "drive_m", "walk_m", "search_time_s")
+METRICS = ("cost", "regret", "drive_m", "walk_m", "search_time_s", "co2_g", "fuel_g")
 GROUP = ["backend", "strategy", "solver", "occupancy"]
 LEVEL = 0.95
 
@@ -134,6 +135,9 @@ def format_table(table: pd.DataFrame) -> str:
         "search_s",
         "cost - prudent",
     ]
+    emissions = bool(table["co2_g_mean"].notna().any())  # SUMO rows: their CO2 too
+    if emissions:
+        heads.insert(-1, "co2_g")
     lines = []
     for _, r in table.iterrows():
         name = r["strategy"] + (f" [{r['solver']}]" if several["solver"] and r["solver"] else "")
@@ -151,6 +155,7 @@ def format_table(table: pd.DataFrame) -> str:
                 _pm(r["drive_m_mean"], r["drive_m_lo"], r["drive_m_hi"]),
                 _pm(r["walk_m_mean"], r["walk_m_lo"], r["walk_m_hi"]),
                 _pm(r["search_time_s_mean"], r["search_time_s_lo"], r["search_time_s_hi"]),
+                *([_pm(r["co2_g_mean"], r["co2_g_lo"], r["co2_g_hi"])] if emissions else []),
                 "baseline"
                 if r["strategy"] == BASELINE
                 else _pm(
@@ -170,5 +175,10 @@ def format_table(table: pd.DataFrame) -> str:
     text.append(
         "mean ± half-width of the 95% t-interval; parked: share of episodes (Wilson"
         " interval in the summary CSV); cost - prudent: paired by seed."
+        + (
+            "\nco2_g: grams of CO2 from the gate to the stop (SUMO's emission model)."
+            if emissions
+            else ""
+        )
     )
     return "\n".join(text)

@@ -71,9 +71,21 @@ class SumoAgent:
         self.odo0 = 0.0
         self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
         self.last_edge = ENTRANCE_EDGE
+        self.log.co2_g = self.log.fuel_g = 0.0  # nothing emitted in the lot until it drives
 
     def act(self, now: float) -> None:
+        searching = self._act == self.search
         self._act(now)
+        if searching and self.gate is None and (not self.log.done or self.log.outcome == "parked"):
+            self._emitted()  # (a search that ended otherwise may have no vehicle left to read)
+
+    def _emitted(self) -> None:
+        """Add what the vehicle emitted in the last step (SUMO reports mg/s of the step), from
+        the step it passed the gate to the step it stopped: the one place emissions are read."""
+        veh, vid = self.api.vehicle, self.vehicle
+        dt = self.world.step_length
+        self.log.co2_g += veh.getCO2Emission(vid) * dt / 1000.0
+        self.log.fuel_g += veh.getFuelConsumption(vid) * dt / 1000.0
 
     # --- the states every agent shares ---------------------------------------------------
     def _at_gate(self, now: float) -> None:

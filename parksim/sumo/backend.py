@@ -36,6 +36,7 @@ from parksim.sumo.traffic import Traffic, sumo_errors
 REROUTE = "sumo-reroute"
 SEARCHER_TYPE = "ego"
 SEARCHER_ROUTE = "ego_start"
+DEFAULT_EMISSION_CLASS = "HBEFA4/PC_petrol_Euro-4"  # SUMO 1.28's default passenger car
 
 
 def door_xy(netmap: NetMap, point: tuple[float, float]) -> tuple[float, float]:
@@ -54,9 +55,12 @@ class SumoWorld:
         scenario: Scenario,
         traffic: Traffic,
         door_xy: tuple[float, float],
+        emission_class: str = DEFAULT_EMISSION_CLASS,
     ) -> None:
         self.api, self.netmap, self.scenario, self.traffic = api, netmap, scenario, traffic
         self.door_xy = door_xy
+        self.emission_class = emission_class
+        self.step_length = api.simulation.getDeltaT()
         self.lot = netmap.lot
         self.errors = sumo_errors(api)
         self.agents: list[SumoAgent] = []
@@ -122,6 +126,7 @@ class SumoWorld:
             vt.copy("DEFAULT_VEHTYPE", SEARCHER_TYPE)
             vt.setMaxSpeed(SEARCHER_TYPE, speed)
             vt.setSpeedDeviation(SEARCHER_TYPE, 0.0)
+            vt.setEmissionClass(SEARCHER_TYPE, self.emission_class)
             self.api.route.add(SEARCHER_ROUTE, [ENTRANCE_EDGE])
             self._searcher_type = True
         self.api.vehicle.add(vehicle, SEARCHER_ROUTE, typeID=SEARCHER_TYPE, departSpeed="max")
@@ -142,6 +147,7 @@ class SumoBackend:
         on_booked: BookedHook | None = None,
         traffic: bool = True,
         use_traci: bool = False,
+        emission_class: str | None = None,
     ) -> EpisodeRun:
         """``traffic=False`` freezes the background whatever the scenario says.
 
@@ -149,7 +155,8 @@ class SumoBackend:
         runs headless SUMO through traci instead of libsumo (same results, slower).
         ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
         decision and booking (for tests and instrumentation); ``agent.world`` is the running
-        simulation.
+        simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default
+        :data:`DEFAULT_EMISSION_CLASS`).
         """
         if not traffic:
             scenario = replace(scenario, traffic=replace(scenario.traffic, arrivals_per_hour=0.0))
@@ -164,7 +171,9 @@ class SumoBackend:
         rerouting = any(s.strategy == REROUTE for s in searchers)
         with open_sumo(files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci) as api:
             bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting)
-            world = SumoWorld(api, netmap, scenario, bg, door)
+            world = SumoWorld(
+                api, netmap, scenario, bg, door, emission_class or DEFAULT_EMISSION_CLASS
+            )
             agents: list[SumoAgent] = []
             for searcher in searchers:
                 if searcher.strategy == REROUTE:

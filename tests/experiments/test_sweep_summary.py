@@ -48,6 +48,8 @@ def _row(strategy, seed, cost, outcome="parked", occupancy=0.8):
         drive_m=1.0,
         walk_m=2.0 if outcome == "parked" else np.nan,
         search_time_s=3.0,
+        co2_g=np.nan,  # the graph backend has no emission model
+        fuel_g=np.nan,
     )
 
 

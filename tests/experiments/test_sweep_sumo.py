@@ -36,7 +36,13 @@ def test_a_small_sumo_sweep_records_sumo_and_resumes(tmp_path):
     assert set(frame["backend"]) == {"sumo"}
     assert (frame["sumo_version"] != "").all()
     assert (frame["drive_m"] >= 0).all()
+    assert (frame["co2_g"] > 0).all() and (frame["fuel_g"] > 0).all()
     assert run_sweep(plan, out, resume=True).ran == 0
+    from parksim.experiments.plots import plot_results
+    from parksim.experiments.summary import format_table, write_summary
+
+    assert "co2_g" in format_table(write_summary(out)[1])
+    assert out.with_name("sumo.emissions.png") in plot_results(out)
 
 
 @pytest.mark.sumo
