@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import tempfile
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -93,8 +94,10 @@ def plan(
     solver: str | None = None,
     scheduler: str | None = None,
     batch_size: int | None = None,
+    options: dict[str, Any] | None = None,
 ) -> SweepPlan:
-    """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given."""
+    """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given;
+    ``options`` go to every episode's backend (e.g. ``sumo_output``)."""
     from parksim.experiments.plan import plan_sweep
 
     if seeds is not None and not isinstance(seeds, (str, int)):
@@ -109,7 +112,52 @@ def plan(
         scheduler=scheduler,
         solver=solver,
         batch_size=batch_size,
+        options=options,
     )
+
+
+def sumo_output_folder(out: str | Path) -> Path:
+    """Where a sweep's SUMO outputs go: beside its CSV, ``NAME.sumo/``."""
+    out = Path(out)
+    return out.with_name(out.stem + ".sumo")
+
+
+def sweep_sumo_outputs(
+    out: str | Path,
+    kinds: str | Sequence[str] | None,
+    sumo_args: str | Sequence[str] | None,
+    backend: str,
+    keep: bool,
+) -> dict[str, Any]:
+    """The backend options for SUMO outputs and arguments of a sweep into ``out``, checked.
+
+    ``keep``: the sweep may write into an existing output folder (resuming or overwriting);
+    otherwise a folder that already holds files is refused, so nothing is overwritten unasked.
+    """
+    if not kinds and not sumo_args:
+        return {}
+    if backend != "sumo":
+        flag = "--sumo-output" if kinds else "--sumo-args"
+        raise InputError(f"{flag}: only with the SUMO backend (--backend sumo)")
+    from parksim.sumo.outputs import sumo_outputs
+
+    outputs = sumo_outputs(sumo_output_folder(out), kinds or (), sumo_args or ())
+    folder = outputs.folder
+    if outputs.kinds and not keep and folder.is_dir() and any(folder.iterdir()):
+        raise InputError(
+            f"{folder}: holds SUMO outputs of an earlier sweep; add --overwrite (or --resume),"
+            " or choose another --out"
+        )
+    return {"sumo_output": outputs}
+
+
+def check_sumo_options(scenario: Any, options: dict[str, Any]) -> None:
+    """Ask SUMO once, on the scenario's net, whether it accepts the further options."""
+    outputs = options.get("sumo_output")
+    if outputs is not None and outputs.extra_args:
+        from parksim.sumo.netgen import net_for
+
+        outputs.check(net_for(scenario).net)
 
 
 def execute(
@@ -144,16 +192,27 @@ def sweep(
     out: str | Path | None = None,
     overwrite: bool = False,
     progress: bool = False,
+    sumo_output: str | Sequence[str] | None = None,
+    sumo_args: str | Sequence[str] | None = None,
 ) -> pd.DataFrame:
     """Strategies x occupancies x seeds: one row per episode, the sweep CSV's columns.
 
     Settings not given come from the scenario's ``[sweep]`` section. With ``out`` the CSV is
     also written there (refused if it exists, unless ``overwrite``); without, it lives in a
-    temporary folder only.
+    temporary folder only. ``sumo_output`` (e.g. ``"tripinfo,stops"``, needs ``out``) writes
+    SUMO's own outputs of every episode into ``NAME.sumo/`` beside the CSV; ``sumo_args`` are
+    further SUMO options.
     """
     from parksim.experiments.store import read_results
 
     sweep_plan = plan(scenario, strategies, seeds, occupancy, backend, workers, solver)
+    if sumo_output or sumo_args:
+        if out is None and sumo_output:
+            raise InputError("sumo_output: give out= too (the outputs go beside the CSV)")
+        folder = out if out is not None else Path(tempfile.gettempdir()) / "parksim.csv"
+        options = sweep_sumo_outputs(folder, sumo_output, sumo_args, sweep_plan.backend, overwrite)
+        check_sumo_options(sweep_plan.scenario, options)
+        sweep_plan = replace(sweep_plan, options=options)
     if out is not None:
         execute(sweep_plan, out, overwrite=overwrite, progress=progress)
         return read_results(out)

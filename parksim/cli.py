@@ -75,6 +75,26 @@ def _tracer(args: argparse.Namespace, scenario):
     return trace
 
 
+def _run_sumo_outputs(args: argparse.Namespace, scenario) -> dict:
+    """``--sumo-output``/``--sumo-args`` of one episode; files already there are refused."""
+    if not args.sumo_output and not args.sumo_args:
+        return {}
+    if args.backend != "sumo":
+        flag = "--sumo-output" if args.sumo_output else "--sumo-args"
+        raise BadInput(f"{flag}: only with the SUMO backend (--backend sumo)")
+    from parksim.api import check_sumo_options
+    from parksim.sumo.outputs import episode_label, sumo_outputs
+
+    outputs = sumo_outputs(args.sumo_output_dir, args.sumo_output or (), args.sumo_args or ())
+    label = episode_label(scenario, [args.strategy or scenario.strategy], args.seed)
+    for path in outputs.files(label):
+        if path.exists():
+            raise BadInput(f"{path}: exists; remove it or choose another --sumo-output-dir")
+    options = {"sumo_output": outputs}
+    check_sumo_options(scenario, options)
+    return options
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from parksim.api import run
     from parksim.planners import SOLVERS, strategy
@@ -104,6 +124,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     options: dict = {"gui": True} if getattr(args, "gui", False) else {}
     if args.trace:
         options["on_decision"] = _tracer(args, scenario)
+    options.update(_run_sumo_outputs(args, scenario))
     try:
         record = run(scenario, args.strategy, args.seed, args.backend, args.solver, **options)
     except ActionSpaceTooLarge as err:
@@ -160,6 +181,12 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
         "--trace", action="store_true", help="print every decision with its worst-case values"
     )
     run.add_argument("--plot", metavar="FILE.png", help="draw the lot, the path and the spot")
+    from parksim.experiments.cli import add_sumo_output_flags
+
+    add_sumo_output_flags(run, "into --sumo-output-dir")
+    run.add_argument(
+        "--sumo-output-dir", default="sumo-output", metavar="DIR", help="default: sumo-output"
+    )
     run.set_defaults(func=cmd_run)
 
     decide = sub.add_parser("decide", help="answer one decision for a knowledge state (JSON)")

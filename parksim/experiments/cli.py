@@ -10,7 +10,9 @@ from parksim.episode import BACKENDS
 
 
 def _plan(args: argparse.Namespace):
-    from parksim.api import plan
+    from dataclasses import replace
+
+    from parksim.api import check_sumo_options, plan, sweep_sumo_outputs
     from parksim.cli import BadInput
     from parksim.experiments.plan import PlanError
     from parksim.experiments.preflight import check_plan
@@ -31,6 +33,10 @@ def _plan(args: argparse.Namespace):
         return planned
     except PlanError as err:
         raise BadInput(str(err)) from None
+    keep = args.resume or args.overwrite
+    options = sweep_sumo_outputs(args.out, args.sumo_output, args.sumo_args, planned.backend, keep)
+    check_sumo_options(planned.scenario, options)
+    return replace(planned, options=options) if options else planned
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -129,6 +135,23 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def add_sumo_output_flags(parser: argparse.ArgumentParser, where: str) -> None:
+    from parksim.sumo.outputs import OUTPUT_KINDS
+
+    parser.add_argument(
+        "--sumo-output",
+        metavar="KINDS",
+        help=f"SUMO's own XML outputs of every episode ({','.join(OUTPUT_KINDS)}), {where},"
+        " named <scenario>_<strategy>_<occupancy>_<seed>.<kind>.xml",
+    )
+    parser.add_argument(
+        "--sumo-args",
+        metavar='"OPTIONS"',
+        help='further SUMO options, e.g. "--emissions.volumetric-fuel true" (not those parksim'
+        " sets: the net, the additional files, the step, the seed, ...)",
+    )
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     from parksim.planners import SOLVERS
 
@@ -163,6 +186,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     sweep.add_argument("--overwrite", action="store_true", help="start the CSV again")
     sweep.add_argument("--no-plot", action="store_true", help="skip the pictures")
+    add_sumo_output_flags(sweep, "into NAME.sumo/ beside the CSV")
     sweep.set_defaults(func=cmd_sweep)
 
     plot = sub.add_parser("plot", help="cost and regret pictures (and summary) of a sweep CSV")

@@ -115,6 +115,7 @@ def make_job(
         tasks=tuple(tasks),
         episode_fn=episode_fn,
         own_occupancy=plan.own_occupancy,
+        options=dict(plan.options),
     )
 
 

@@ -2,9 +2,10 @@
 
 A sweep ``X.csv`` writes ``X.csv``, ``X.summary.csv``, ``X.distributions.png``,
 ``X.occupancy.png`` and, for SUMO rows, ``X.emissions.png``. The rule is one for all: a file
-that exists is replaced only with consent (``--resume`` or ``--overwrite``; ``parksim plot`` asks for its side files by its
-nature), and even then only if it is a file parksim writes (the sweep header, the summary
-header, a PNG image). Anything else (a user's data, a scenario) is refused, untouched.
+that exists is replaced only with consent (``--resume`` or ``--overwrite``; ``parksim plot``
+asks for its side files by its nature), and even then only if it is a file parksim writes (the
+sweep header, the summary header, a PNG image). Anything else (a user's data, a scenario) is
+refused, untouched.
 """
 
 from __future__ import annotations

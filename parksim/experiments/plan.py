@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import importlib.util
 import math
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from parksim.episode import BACKENDS
 from parksim.errors import InputError
@@ -68,6 +68,9 @@ class SweepPlan:
     # no occupancy swept: the scenario's own [occupancy], keyed by its realised fraction (the
     # plan's one occupancy)
     own_occupancy: bool = False
+    # further options every episode's backend gets (e.g. SUMO's outputs): they change what is
+    # written beside the rows, never the rows
+    options: Mapping[str, Any] = field(default_factory=dict)
 
     def tasks(self) -> list[EpisodeTask]:
         """Every episode, strategy-major: the order the final CSV is sorted in."""
@@ -156,6 +159,7 @@ def plan_sweep(
     scheduler: str | None = None,
     solver: str | None = None,
     batch_size: int | None = None,
+    options: Mapping[str, Any] | None = None,
 ) -> SweepPlan:
     """The scenario's ``[sweep]`` section, each setting overridden when given."""
     scenario = load_scenario(scenario_path)
@@ -211,6 +215,7 @@ def plan_sweep(
         scheduler=scheduler or None,
         batch_size=batch_size,
         own_occupancy=own,
+        options=dict(options or {}),
     )
 
 

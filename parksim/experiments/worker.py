@@ -13,8 +13,9 @@ import os
 import threading
 import time
 import tomllib
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
 
 from parksim import __version__
 from parksim.experiments.deadline import wall_clock_limit
@@ -43,6 +44,7 @@ class BatchJob:
     tasks: tuple[EpisodeTask, ...]
     episode_fn: EpisodeFn | None = None  # None: parksim.episode.run_episode
     own_occupancy: bool = False  # the scenario's own [occupancy], not task.occupancy
+    options: Mapping[str, Any] = field(default_factory=dict)  # for the backend (SUMO outputs)
 
 
 def sized(scenario: Scenario, occupancy: float, own_occupancy: bool) -> Scenario:
@@ -116,6 +118,7 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
                 int(task.seed),
                 job.backend,
                 job.solver_override,
+                **job.options,
             )
         if (result.strategy, int(result.seed), result.backend) != (
             task.strategy,

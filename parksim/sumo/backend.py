@@ -31,6 +31,7 @@ from parksim.sumo.agents import (
 )
 from parksim.sumo.controller import open_sumo, step_length
 from parksim.sumo.netgen import NetMap, net_for
+from parksim.sumo.outputs import SumoOutputs, episode_label
 from parksim.sumo.traffic import Traffic, sumo_errors
 
 REROUTE = "sumo-reroute"
@@ -148,6 +149,7 @@ class SumoBackend:
         traffic: bool = True,
         use_traci: bool = False,
         emission_class: str | None = None,
+        sumo_output: SumoOutputs | None = None,
     ) -> EpisodeRun:
         """``traffic=False`` freezes the background whatever the scenario says.
 
@@ -156,7 +158,8 @@ class SumoBackend:
         ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
         decision and booking (for tests and instrumentation); ``agent.world`` is the running
         simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default
-        :data:`DEFAULT_EMISSION_CLASS`).
+        :data:`DEFAULT_EMISSION_CLASS`). ``sumo_output``: SUMO's own outputs of the episode
+        and further SUMO options (:mod:`parksim.sumo.outputs`).
         """
         if not traffic:
             scenario = replace(scenario, traffic=replace(scenario.traffic, arrivals_per_hour=0.0))
@@ -169,7 +172,13 @@ class SumoBackend:
         free_spots = draw_free_spots(lot, scenario.occupancy, seed)
         taken = [s.id for s in lot.spots if s.id not in free_spots]
         rerouting = any(s.strategy == REROUTE for s in searchers)
-        with open_sumo(files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci) as api:
+        extra: list[str] = []
+        if sumo_output is not None:
+            sumo_output.folder.mkdir(parents=True, exist_ok=True)
+            extra = sumo_output.args(episode_label(scenario, [s.strategy for s in searchers], seed))
+        with open_sumo(
+            files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci, extra=extra
+        ) as api:
             bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting)
             world = SumoWorld(
                 api, netmap, scenario, bg, door, emission_class or DEFAULT_EMISSION_CLASS

@@ -9,7 +9,7 @@ The searching vehicles are :mod:`parksim.sumo.agents`; the world they run in is
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 
 from parksim.errors import InputError
@@ -39,9 +39,11 @@ def open_sumo(
     gui: bool = False,
     rerouter: bool = False,
     use_traci: bool = False,
+    extra: Sequence[str] = (),
 ) -> Iterator[object]:
     """Start SUMO on a generated net; yields the API module: libsumo, or traci (over a socket)
-    for sumo-gui or when ``use_traci`` asks for it; the rest of the code does not care which."""
+    for sumo-gui or when ``use_traci`` asks for it; the rest of the code does not care which.
+    ``extra``: further SUMO options, after parksim's own (outputs, ``--sumo-args``)."""
     additional = str(files.additional) + (f",{files.rerouter}" if rerouter else "")
     args = [
         "-n",
@@ -62,6 +64,7 @@ def open_sumo(
         "-1",
         "--collision.action",
         "warn",
+        *extra,
     ]
     if gui:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):

@@ -1,0 +1,83 @@
+"""SUMO's own outputs per episode (--sumo-output) and further SUMO options (--sumo-args)."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from parksim.cli import main
+from parksim.experiments.store import read_results
+from parksim.sumo.outputs import SumoOutputError, parse_sumo_args, sumo_outputs
+
+pytestmark = pytest.mark.sumo
+
+
+def _sweep(tmp_path, *flags: str) -> int:
+    from tests.conftest import SCENARIOS
+
+    return main(
+        [
+            "sweep", str(SCENARIOS / "paper_iva.toml"), "--backend", "sumo",
+            "--strategies", "guarded,prudent", "--seeds", "1", "--occupancy", "0.8",
+            "--workers", "1", "--no-plot", "--out", str(tmp_path / "iva.csv"), *flags,
+        ]
+    )  # fmt: skip
+
+
+def test_a_sweep_writes_sumos_outputs_per_episode_beside_the_csv(tmp_path, capsys):
+    assert _sweep(tmp_path, "--sumo-output", "tripinfo,stops") == 0
+    folder = tmp_path / "iva.sumo"
+    names = sorted(p.name for p in folder.iterdir())
+    assert names == [
+        f"paper_iva_{s}_occ0.8_seed0.{kind}.xml"
+        for s in ("guarded", "prudent")
+        for kind in ("stops", "tripinfo")
+    ]
+    rows = read_results(tmp_path / "iva.csv").set_index("strategy")
+    for strategy in ("guarded", "prudent"):
+        trips = ET.parse(folder / f"paper_iva_{strategy}_occ0.8_seed0.tripinfo.xml").getroot()
+        ego = trips.find("tripinfo[@id='ego']")
+        assert ego is not None and len(trips.findall("tripinfo")) > 1  # the ego and the lot
+        # SUMO's count runs from the depart, parksim's from the gate: a little more, not less
+        co2_g = float(ego.find("emissions").get("CO2_abs")) / 1000
+        assert rows.loc[strategy, "co2_g"] <= co2_g < rows.loc[strategy, "co2_g"] + 10
+        stops = ET.parse(folder / f"paper_iva_{strategy}_occ0.8_seed0.stops.xml").getroot()
+        parked = [s for s in stops.iter("stopinfo") if s.get("id") == "ego"]
+        assert parked and parked[0].get("parkingArea").startswith(rows.loc[strategy, "parked_node"])
+    # a second sweep into the same place is refused, --overwrite consents
+    capsys.readouterr()
+    (tmp_path / "iva.csv").unlink()
+    assert _sweep(tmp_path, "--sumo-output", "tripinfo") == 2
+    assert "iva.sumo: holds SUMO outputs" in capsys.readouterr().err
+    assert _sweep(tmp_path, "--sumo-output", "tripinfo", "--overwrite") == 0
+
+
+def test_sumo_args_reach_sumo_and_bad_ones_are_one_line(tmp_path, capsys):
+    assert _sweep(tmp_path, "--sumo-args", "--seed 3") == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["parksim: error: --sumo-args: --seed is set by parksim for every episode;"
+                   " leave it out"]  # fmt: skip
+    assert _sweep(tmp_path, "--sumo-args", "--no-such-option 1") == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no-such-option" in err[0] and not (tmp_path / "iva.csv").exists()
+    # accepted: fuel in millilitres instead of milligrams reaches the tripinfo
+    assert (
+        _sweep(tmp_path, "--sumo-output", "tripinfo", "--sumo-args",
+               "--emissions.volumetric-fuel true")
+        == 0
+    )  # fmt: skip
+    trips = ET.parse(tmp_path / "iva.sumo" / "paper_iva_guarded_occ0.8_seed0.tripinfo.xml")
+    fuel = float(trips.getroot().find("tripinfo[@id='ego']/emissions").get("fuel_abs"))
+    co2 = float(trips.getroot().find("tripinfo[@id='ego']/emissions").get("CO2_abs"))
+    assert 0 < fuel < co2 / 1000  # ml of petrol: about 2.4 g CO2 each, so far below the mg
+
+
+def test_the_options_parksim_sets_are_refused_short_or_long():
+    for text in ("-n x.net.xml", "--net-file=x", "-a y", "--step-length 1", "--end 5"):
+        with pytest.raises(SumoOutputError, match="set by parksim"):
+            parse_sumo_args(text)
+    with pytest.raises(SumoOutputError, match="name it once"):
+        sumo_outputs("out", "tripinfo", "--tripinfo-output t.xml")
+    with pytest.raises(SumoOutputError, match="unknown output 'trips'"):
+        sumo_outputs("out", "trips")
