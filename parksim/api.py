@@ -56,7 +56,7 @@ def run(
     ``scenario`` is a path or a loaded scenario; ``strategy`` defaults to the scenario's.
     ``options`` go to the backend (e.g. ``gui=True``, ``sumo_output=...`` on SUMO).
     """
-    from parksim.episodes import run_episode
+    from parksim.episode import run_episode
     from parksim.planners import strategy as strategy_spec
     from parksim.safety import MAX_SEED
 
@@ -99,10 +99,11 @@ def plan(
     """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given;
     ``options`` go to every episode's backend (e.g. ``sumo_output``)."""
     from parksim.experiments.plan import plan_sweep
+    from parksim.experiments.preflight import check_plan
 
     if seeds is not None and not isinstance(seeds, (str, int)):
         seeds = ",".join(str(int(s)) for s in seeds)
-    return plan_sweep(
+    planned = plan_sweep(
         _source_path(scenario),
         strategies=strategies,
         seeds=seeds,
@@ -114,6 +115,8 @@ def plan(
         batch_size=batch_size,
         options=options,
     )
+    check_plan(planned)
+    return planned
 
 
 def sumo_output_folder(out: str | Path) -> Path:

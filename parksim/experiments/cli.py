@@ -15,7 +15,6 @@ def _plan(args: argparse.Namespace):
     from parksim.api import check_sumo_options, plan, sweep_sumo_outputs
     from parksim.cli import BadInput
     from parksim.experiments.plan import PlanError
-    from parksim.experiments.preflight import check_plan
 
     try:
         planned = plan(
@@ -29,8 +28,6 @@ def _plan(args: argparse.Namespace):
             solver=args.solver,
             batch_size=args.batch,
         )
-        check_plan(planned)
-        return planned
     except PlanError as err:
         raise BadInput(str(err)) from None
     keep = args.resume or args.overwrite
