@@ -15,6 +15,29 @@ def cmd_build_nets(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_export(args: argparse.Namespace) -> int:
+    from parksim.cli import BadInput
+    from parksim.planners import strategy
+    from parksim.safety import MAX_SEED
+    from parksim.scenario import load_scenario
+    from parksim.sumo.export import export_episode
+
+    if not 0 <= args.seed <= MAX_SEED:
+        raise BadInput(f"--seed: expected a whole number in [0, 2**63), got {args.seed}")
+    scenario = load_scenario(args.scenario)
+    where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
+    strategy(args.strategy or scenario.strategy, "sumo", where)
+    done = export_episode(scenario, args.seed, args.out, args.strategy)
+    record = done.record
+    print(
+        f"{record.strategy} {record.outcome}"
+        + (f" at {record.parked_node}" if record.parked_node else "")
+        + f" after {record.search_time_s:.1f} s; {done.vehicles} vehicles in {done.folder}"
+    )
+    print(f"replay it: sumo-gui -c {done.config}")
+    return 0
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     from parksim.sumo.netgen import NETS_DIR, SCENARIOS_DIR
 
@@ -32,3 +55,16 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"output folder, one subfolder per scenario (default {NETS_DIR.name}/)",
     )
     build.set_defaults(func=cmd_build_nets)
+
+    export = sub.add_parser(
+        "export",
+        help="write a SUMO episode as a folder sumo/sumo-gui runs without parksim",
+        description="Runs the episode on the SUMO backend and writes the net, parking areas,"
+        " rerouter, the demand as it happened (background cars and the searching vehicle's"
+        " route and stop) and a .sumocfg.",
+    )
+    export.add_argument("scenario", help="scenario file (.toml)")
+    export.add_argument("--seed", type=int, default=0)
+    export.add_argument("--strategy", help="the searching vehicle's (default: the scenario's)")
+    export.add_argument("--out", required=True, metavar="DIR", help="a new or empty folder")
+    export.set_defaults(func=cmd_export)

@@ -2,7 +2,9 @@
 
 Plain ``.nod.xml``/``.edg.xml`` go through ``netconvert`` to a ``.net.xml``; the parking areas
 (``.add.xml``), the rerouter of the ``sumo-reroute`` baseline (``.rerouter.add.xml``) and a
-``.sumocfg`` are written next to it, in ``sumo_nets/<scenario name>/``.
+``.sumocfg`` are written next to it, in ``sumo_nets/<scenario name>/``; ``parksim build-nets``
+adds the demand of the scenario's seed-0 episode (``.rou.xml``, :mod:`parksim.sumo.export`), so
+``sumo-gui -c`` shows the lot filling and the ego parking.
 
 Id mapping (graph ids of :mod:`parksim.lot` -> SUMO ids):
 
@@ -491,6 +493,10 @@ def build_all(
         staging.chmod(0o755)  # mkdtemp's folders are private; a net folder is not
         try:
             build_net(scenario.lot(), staging, scenario.name)
+            # something to look at in sumo-gui: the scenario's episode of seed 0 as a demand
+            from parksim.sumo.export import export_episode
+
+            export_episode(scenario, 0, staging, copy_net=False)
         except BaseException:
             shutil.rmtree(staging, ignore_errors=True)
             raise
