@@ -14,13 +14,9 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from parksim import __version__
-from parksim.errors import InputError
+from parksim.errors import BadInput, InputError
 
 EXIT_BAD_INPUT = 2
-
-
-class BadInput(InputError):
-    """Raised by a command for input it cannot use."""
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
@@ -57,9 +53,12 @@ def _summary(record) -> str:
 
 def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
     from parksim.planners import strategy
+    from parksim.scenario import check_work
 
     where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
-    strategy(args.strategy or scenario.strategy, args.backend, where)
+    name = args.strategy or scenario.strategy
+    strategy(name, args.backend, where)
+    check_work(scenario, name, args.solver, where)
 
 
 def _tracer(args: argparse.Namespace, scenario):
@@ -208,8 +207,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    # Run the imported module's main, not this __main__ copy: errors raised as
-    # parksim.cli.BadInput elsewhere (e.g. by the SUMO backend) must match the class caught here.
+    # Run the imported module's main, not this __main__ copy, so that there is one parser.
     from parksim.cli import main as _main
 
     sys.exit(_main())

@@ -10,7 +10,11 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 
+from parksim.knobs import knob
 from parksim.lot import Lot
+
+# Weights up to 1e6 times the largest lot's distances (about 1e9 m) keep J far below overflow.
+MAX_WEIGHT = 1e6
 
 RunningTerm = Callable[[Lot, str, str], float]
 TerminalTerm = Callable[[Lot, str, tuple[float, float]], float]
@@ -39,11 +43,27 @@ TERMINAL_TERMS: dict[str, TerminalTerm] = {"distance": distance_to_point}
 class CostSettings:
     """The declared cost: term names, weights and the point the terminal term measures to."""
 
-    edge_cost: str = "unit"
-    terminal: str = "distance"
-    w_running: float = 1.0
-    w_terminal: float = 10.0
-    target: str = "door"  # "door" or the name of one of the layout's points
+    edge_cost: str = knob("str", "unit", "Running cost of an edge.", choices=tuple(RUNNING_TERMS))
+    terminal: str = knob(
+        "str", "distance", "Terminal cost of a spot's node.", choices=tuple(TERMINAL_TERMS)
+    )
+    target: str = knob(
+        "str", "door", "What the terminal cost measures to: 'door' or a point."
+    )  # "door" or the name of one of the layout's points
+    w_running: float = knob(
+        "float",
+        1.0,
+        "Weight w_r of the running cost (at most 1e6, so that every J stays finite).",
+        minimum=0,
+        maximum=MAX_WEIGHT,
+    )
+    w_terminal: float = knob(
+        "float",
+        10.0,
+        "Weight w_t of the terminal cost (at most 1e6, so that every J stays finite).",
+        minimum=0,
+        maximum=MAX_WEIGHT,
+    )
 
 
 @dataclass(frozen=True, eq=False)  # compared and hashed by identity

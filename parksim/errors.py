@@ -11,3 +11,7 @@ from __future__ import annotations
 
 class InputError(ValueError):
     """Input that parksim cannot use; the message names the input and what was expected."""
+
+
+class BadInput(InputError):
+    """A command-line argument that cannot be used (raised by the commands themselves)."""

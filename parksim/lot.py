@@ -17,6 +17,7 @@ from functools import cached_property
 from typing import Literal
 
 from parksim.errors import InputError
+from parksim.knobs import check_fields, knob
 
 ENTRANCE = "entrance"
 CORNERS = ("bottom-right", "bottom-left", "top-right", "top-left")
@@ -33,46 +34,78 @@ def node_id(row: int, col: int) -> str:
     return f"r{row}c{col}"
 
 
+# Bounds that keep a lot buildable in well under a second (100 x 1000 nodes takes about 0.6 s).
+MAX_ROWS = 100
+MAX_COLUMNS = 1000
+# Gaps within [1 cm, 1 km]: every distance and cost of the largest lot stays finite.
+MIN_GAP, MAX_GAP = 0.01, 1000.0
+SIDE_VALUES = ("ud", "du", "u", "d", "")
+
+
 @dataclass(frozen=True)
 class Layout:
     """Everything needed to build a lot; distances in metres (or unit lengths)."""
 
-    rows: int
-    columns: int
-    row_gap: float = 1.0
-    col_gap: float = 1.0
-    entrance: str = "bottom-right"
-    door: tuple[float, float] | None = None  # None: at r1c1 (top left)
-    spots_per_node: int = 2
+    rows: int = knob(
+        "int",
+        None,
+        "Number of aisles R (the paper's horizontal lanes).",
+        minimum=1,
+        maximum=MAX_ROWS,
+        required=True,
+    )
+    columns: int = knob(
+        "int",
+        None,
+        "Nodes per aisle C: two connector columns plus C-2 spot columns.",
+        minimum=3,
+        maximum=MAX_COLUMNS,
+        required=True,
+    )
+    row_gap: float = knob(
+        "float", 1.0, "Distance between aisles (m or unit).", minimum=MIN_GAP, maximum=MAX_GAP
+    )
+    col_gap: float = knob(
+        "float",
+        1.0,
+        "Distance between nodes along an aisle (m or unit).",
+        minimum=MIN_GAP,
+        maximum=MAX_GAP,
+    )
+    entrance: str = knob(
+        "str", "bottom-right", "Corner of the lot where the entrance is.", choices=CORNERS
+    )
+    door: tuple[float, float] | None = knob(
+        "point",
+        "r1c1",
+        "The front door: a node id ('r1c1'), a corner of the lot ('top-left', ...), or [x, y].",
+        field_default=None,  # None: at r1c1 (top left)
+    )
+    spots_per_node: int = knob(
+        "int", 2, "Spots at each spot node (one per side).", minimum=0, maximum=2
+    )
     # Overrides: key is a node id ("r2c3") or a row ("r1"); value is the spot sides it has:
     # "ud" (two), "u" or "d" (one, against a wall), "" (none).
-    sides: tuple[tuple[str, str], ...] = ()
-    points: tuple[tuple[str, tuple[float, float]], ...] = ()  # extra points of interest
+    sides: tuple[tuple[str, str], ...] = knob(
+        "table",
+        {},
+        "Per node or row ('r2c3' or 'r1'): the spot sides it has,"
+        " 'ud', 'u' (towards row 1), 'd' or ''.",
+        field_default=(),
+    )
+    points: tuple[tuple[str, tuple[float, float]], ...] = knob(
+        "table",
+        {},
+        "Named points of interest, name = [x, y] (for costs.target).",
+        field_default=(),
+    )
 
     def __post_init__(self) -> None:
-        if self.rows < 1:
-            raise LayoutError(f"layout.rows must be at least 1 (got {self.rows})")
-        if self.columns < 3:
-            raise LayoutError(
-                f"layout.columns must be at least 3: two connector columns and one of spots"
-                f" (got {self.columns})"
-            )
-        for name in ("row_gap", "col_gap"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise LayoutError(f"layout.{name} must be a positive number (got {value!r})")
-        if self.entrance not in CORNERS:
-            raise LayoutError(
-                f"layout.entrance must be one of {', '.join(CORNERS)} (got {self.entrance!r})"
-            )
-        if self.spots_per_node not in (0, 1, 2):
-            raise LayoutError(
-                f"layout.spots_per_node must be 0, 1 or 2 (got {self.spots_per_node})"
-            )
+        check_fields(self, "layout", LayoutError)
         for key, value in self.sides:
-            if value not in ("ud", "du", "u", "d", ""):
+            if value not in SIDE_VALUES:
                 raise LayoutError(
-                    f"layout.sides.{key} must be one of 'ud', 'u', 'd', '' (got {value!r})"
+                    f"layout.sides.{key}: expected one of 'ud', 'u', 'd', '', got {value!r}"
                 )
 
 

@@ -14,20 +14,11 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from parksim.lot import Lot
 from parksim.scenario import OccupancySpec, ScenarioError, resolve_free_spots
+from parksim.streams import OCCUPANCY_STREAM, stream
 
-OCCUPANCY_STREAM = 1
-PLANNER_STREAM = 2
-TRAFFIC_STREAM = 3
 MAX_ARRANGEMENTS = 100_000  # exhaustive mode refuses lots with more arrangements than this
-
-
-def stream(seed: int, which: int) -> np.random.Generator:
-    """An independent generator for one purpose of one episode."""
-    return np.random.default_rng([int(seed), which])
 
 
 def free_spot_count(lot: Lot, spec: OccupancySpec) -> int:

@@ -11,11 +11,11 @@ from typing import Any
 from parksim.errors import InputError
 from parksim.knowledge import Knowledge
 from parksim.lot import ENTRANCE, Lot
-from parksim.occupancy import PLANNER_STREAM, stream
 from parksim.planners import SOLVERS, make_planner, strategies
 from parksim.planners.actions import ActionSpaceTooLarge
 from parksim.planners.base import directions
 from parksim.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
+from parksim.streams import PLANNER_STREAM, stream
 
 STATE_KEYS = {
     "scenario",

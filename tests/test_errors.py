@@ -84,9 +84,9 @@ SCENARIO_CASES = {
     "huge_lot": ("[layout]\nrows = 100000\ncolumns = 8\n", ["layout.rows", "<= 100", "got 100000"]),
     "negative_gap": (
         LOT + "row_gap = -1.0\n",
-        ["layout.row_gap: expected a number > 0", "got -1.0"],
+        ["layout.row_gap: expected a number >= 0.01", "got -1.0"],
     ),
-    "zero_gap": (LOT + "col_gap = 0\n", ["layout.col_gap: expected a number > 0", "got 0"]),
+    "zero_gap": (LOT + "col_gap = 0\n", ["layout.col_gap: expected a number >= 0.01", "got 0"]),
     "nan_gap": (LOT + "row_gap = nan\n", ["layout.row_gap: expected a finite number", "got nan"]),
     "inf_gap": (LOT + "col_gap = inf\n", ["layout.col_gap: expected a finite number", "got inf"]),
     "capacity_three": (
@@ -201,7 +201,7 @@ SCENARIO_CASES = {
     ),
     "speed_zero": (
         LOT + "[episode]\nspeed_mps = 0\n",
-        ["episode.speed_mps: expected a number > 0", "got 0"],
+        ["episode.speed_mps: expected a number >= 0.1", "got 0"],
     ),
     "seeds_garbage": (
         LOT + "[sweep]\nseeds = 'a..b'\n",
@@ -214,6 +214,29 @@ SCENARIO_CASES = {
     "sweep_occupancy_out_of_range": (
         LOT + "[sweep]\noccupancy = [2.0]\n",
         ["sweep.occupancy: expected occupied fractions in [0, 1]", "got 2.0"],
+    ),
+    "seeds_too_many": (
+        LOT + "[sweep]\nseeds = '0..99999999999'\n",
+        ["sweep.seeds: expected at most 1000000 seeds", "got '0..99999999999'"],
+    ),
+    "seed_too_large": (
+        LOT + "[sweep]\nseeds = '1,12345678901234567890123'\n",
+        ["sweep.seeds: expected seeds below 2**63", "got 12345678901234567890123"],
+    ),
+    "integer_of_5000_digits": (LOT + "[episode]\nmax_cycles = " + "9" * 5000 + "\n", ["TOML"]),
+    "nested_too_deeply": ("x = " + "[" * 2000 + "]" * 2000 + "\n" + LOT, ["TOML"]),
+    "point_far_from_the_lot": (
+        LOT + "[layout.points]\ncharger = [1e308, 0]\n",
+        ["layout.points.charger: expected a point near the lot"],
+    ),
+    "door_scale_underflows": (
+        "[layout]\nrows = 2\ncolumns = 5\ncol_gap = 1000\nrow_gap = 1000\ndoor = [10000, 0]\n"
+        "[traffic]\nspot_choice = 'door'\ndoor_scale_m = 1\n",
+        ["traffic.door_scale_m: expected a number >= ", "nearest spot"],
+    ),
+    "secure_on_a_lot_too_large": (
+        "[layout]\nrows = 100\ncolumns = 1000\n[planner]\nstrategy = 'secure'\n",
+        ["planner.strategy: expected a lot the exact secure strategy searches in bounded time"],
     ),
 }
 

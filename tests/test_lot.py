@@ -83,10 +83,10 @@ def test_sides_override_capacities():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(rows=0, columns=5), "rows must be at least 1"),
-        (dict(rows=2, columns=2), "columns must be at least 3"),
-        (dict(rows=2, columns=5, row_gap=-1.0), "row_gap must be a positive number"),
-        (dict(rows=2, columns=5, entrance="middle"), "entrance must be one of"),
+        (dict(rows=0, columns=5), "rows: expected an integer >= 1"),
+        (dict(rows=2, columns=2), "columns: expected an integer >= 3"),
+        (dict(rows=2, columns=5, row_gap=-1.0), "row_gap: expected a number >= 0.01"),
+        (dict(rows=2, columns=5, entrance="middle"), "entrance: expected one of"),
     ],
 )
 def test_impossible_layouts_are_refused(kwargs, message):

@@ -176,7 +176,7 @@ WRONG_FOR = {  # a value of the wrong type for each kind of key
     "float": ["x", [1.0], True, {"a": 1}],
     "str": [5, 1.5, ["a"], True],
     "list[str]": [3, "r1c2", [1, 2]],
-    "list[float]": ["x", 3, [], ["a"]],
+    "list[float]": ["x", 3, ["a"]],
     "point": [5, True, [1.0], [1.0, 2.0, 3.0], ["a", "b"]],
     "table": [3, "x", [1]],
 }
@@ -187,8 +187,6 @@ def _out_of_range(spec) -> list:
     if spec.minimum is not None:
         values.append(spec.minimum - 1)
         values.append(-1e12 if spec.kind == "float" else -(10**9))
-    if spec.positive:
-        values.append(0)
     if spec.maximum is not None:
         values.append(spec.maximum + 1)
     if spec.kind == "float":
@@ -301,3 +299,110 @@ def test_any_single_change_loads_or_fails_with_scenario_error(
         load_scenario(write(tmp_path, to_toml(data)))
     except ScenarioError:
         pass
+
+
+# --- every number at and over its bounds ---------------------------------------------------
+NUMERIC_KNOBS = [
+    (section, key, spec)
+    for section, keys in SCHEMA.items()
+    for key, spec in keys.items()
+    if spec.kind in ("int", "float")
+]
+BASE = {"layout": {"rows": 2, "columns": 5}, "occupancy": {"mode": "random", "free_count": 2}}
+HUGE_INT = "9" * 5000  # more digits than Python converts: written into the TOML as text
+
+
+def _over_bounds(spec) -> list[str]:
+    """TOML literals certainly outside the knob's declared bounds (or of the wrong kind)."""
+    values = ["nan", "inf", "-inf", "1e308", "-1e308", HUGE_INT, "-" + HUGE_INT]
+    if spec.minimum is not None:
+        values += [repr(spec.minimum - 1), "-1e-320" if spec.minimum == 0 else "1e-320"]
+    if spec.maximum is not None:
+        values += [repr(spec.maximum * 2 + 1), repr(int(spec.maximum) * 10**6)]
+    if spec.kind == "int":
+        values += ["0.5", "1e3"]
+    return values
+
+
+def _toml_with(section: str, key: str, literal: str, base: dict) -> str:
+    data = json.loads(json.dumps(base))
+    (data if section == "" else data.setdefault(section, {}))[key] = "@@literal@@"
+    return to_toml(data).replace('"@@literal@@"', literal)
+
+
+@settings(
+    max_examples=120,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(knob=st.sampled_from(NUMERIC_KNOBS), data=st.data())
+def test_every_number_over_its_bounds_is_one_line_and_exit_2(tmp_path, capsys, knob, data):
+    section, key, spec = knob
+    literal = data.draw(st.sampled_from(_over_bounds(spec)))
+    path = write(tmp_path, _toml_with(section, key, literal, BASE))
+    assert main(["run", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"parksim: error: {path}: "), err
+    assert "Traceback" not in err
+    if literal != HUGE_INT and literal != "-" + HUGE_INT:  # those fail in the TOML reader
+        assert f"{section + '.' if section else ''}{key}: expected" in err, err
+
+
+def _within(spec, draw) -> float | int:
+    low = spec.minimum if spec.minimum is not None else 0
+    high = spec.maximum if spec.maximum is not None else 1e6
+    if spec.kind == "int":
+        return draw(st.sampled_from([int(low), int(high), int((low + high) // 2)]))
+    return draw(st.sampled_from([float(low), float(high), (low + high) / 2]))
+
+
+# Knobs whose bounds make a lot without spots or an episode of minutes (the lot's size, the
+# fixed counts): their bounds are tested above and by the work estimate.
+_SIZED = {
+    ("layout", "rows"),
+    ("layout", "columns"),
+    ("layout", "spots_per_node"),
+    ("occupancy", "free_count"),
+}
+
+
+@settings(
+    max_examples=60,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(
+    chosen=st.lists(st.sampled_from(NUMERIC_KNOBS), min_size=1, max_size=6, unique=True),
+    data=st.data(),
+    seed=st.integers(0, 2**16),
+)
+def test_every_number_within_its_bounds_gives_finite_costs(tmp_path, chosen, data, seed):
+    scenario = json.loads(json.dumps(BASE))
+    scenario["costs"] = {"edge_cost": data.draw(st.sampled_from(["unit", "euclidean"]))}
+    for section, key, spec in chosen:
+        if (section, key) in _SIZED or spec.kind not in ("int", "float"):
+            continue
+        value = _within(spec, data.draw)
+        if section == "occupancy":  # free_fraction: random mode without a count
+            scenario["occupancy"] = {"mode": "random"}
+        (scenario if section == "" else scenario.setdefault(section, {}))[key] = value
+    sc = load_scenario(write(tmp_path, to_toml(scenario)))
+    record = run_graph_episode(sc, "guarded", seed)
+    assert record.outcome in ("parked", "no_spot", "timeout") and not record.error, record.error
+    for value in (record.drive_m, record.search_time_s):
+        assert math.isfinite(value) and value >= 0
+    if record.outcome == "parked":
+        assert math.isfinite(record.walk_m) and record.walk_m >= 0
+        assert math.isfinite(record.cost) and math.isfinite(record.oracle_cost)
+        assert record.cost >= record.oracle_cost - 1e-6 * max(1.0, record.cost)
+
+
+def test_the_largest_lot_at_the_largest_gaps_and_weights_has_finite_costs():
+    from parksim.costs import CostSettings, build_costs
+    from parksim.lot import MAX_COLUMNS, MAX_GAP, MAX_ROWS, Layout, build_lot
+
+    lot = build_lot(Layout(rows=MAX_ROWS, columns=MAX_COLUMNS, row_gap=MAX_GAP, col_gap=MAX_GAP))
+    costs = build_costs(lot, CostSettings(edge_cost="euclidean", w_running=1e6, w_terminal=1e6))
+    every_edge = sum(costs.edge.values())  # more than any admissible walk drives
+    farthest = max(costs.terminal, key=costs.terminal.get)
+    assert math.isfinite(costs.total(every_edge, farthest))

@@ -18,8 +18,8 @@ import numpy as np
 
 from parksim.episodes.search import SearchLimits, SearchLog
 from parksim.errors import InputError
-from parksim.occupancy import PLANNER_STREAM, stream
 from parksim.scenario import Scenario
+from parksim.streams import PLANNER_STREAM, stream
 
 # backend name -> the module whose ``BACKEND`` implements it
 BACKEND_MODULES = {"graph": "parksim.episodes.graph", "sumo": "parksim.sumo.backend"}

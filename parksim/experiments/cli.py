@@ -10,7 +10,7 @@ from parksim.episode import BACKENDS
 
 
 def _plan(args: argparse.Namespace):
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.plan import PlanError, plan_sweep
 
     try:
@@ -30,7 +30,7 @@ def _plan(args: argparse.Namespace):
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.store import ResultsError
     from parksim.experiments.summary import format_table, write_summary
@@ -95,7 +95,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.plots import plot_results
     from parksim.experiments.store import ResultsError
     from parksim.experiments.summary import format_table, write_summary

@@ -20,7 +20,7 @@ from typing import NamedTuple
 from parksim.episode import BACKENDS
 from parksim.errors import InputError
 from parksim.planners import SOLVERS, UnknownStrategy, check_solver, row_solver, strategy
-from parksim.scenario import Scenario, load_scenario, parse_seeds
+from parksim.scenario import Scenario, check_work, load_scenario, parse_seeds
 
 
 class PlanError(InputError):
@@ -179,6 +179,7 @@ def plan_sweep(
             strategy(name, backend, "--strategies")
         except UnknownStrategy as err:
             raise PlanError(str(err)) from None
+        check_work(scenario, name, solver, f"{scenario.source}: {name}")
     try:
         seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))
     except ValueError as err:

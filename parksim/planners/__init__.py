@@ -11,9 +11,16 @@ from __future__ import annotations
 from collections.abc import Collection
 
 from parksim.errors import InputError
-from parksim.planners.base import Decision, PlanContext, Planner, PlannerSettings, SeesTruth
+from parksim.planners.base import (
+    SOLVERS,
+    Decision,
+    PlanContext,
+    Planner,
+    PlannerSettings,
+    SeesTruth,
+)
 from parksim.planners.bayes import BayesPlanner
-from parksim.planners.game import SOLVERS, ExpectedPlanner, GuardedPlanner, SecurePlanner
+from parksim.planners.game import ExpectedPlanner, GuardedPlanner, SecurePlanner
 from parksim.planners.heuristics import (
     MeekPlanner,
     OptimisticPlanner,

@@ -17,11 +17,17 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from parksim.costs import CostModel
+from parksim.knobs import knob
 from parksim.knowledge import Knowledge
 from parksim.lot import Lot
 from parksim.routes import AisleGeometry, geometry
 
 TOLERANCE = 1e-9
+SOLVERS = ("exact", "enumerate", "sampled")
+# Caps on listed or sampled action sets: 1e5 traversals (or 1e7 arrangements) per decision is
+# what one core evaluates in seconds to minutes; more would only look like a hang.
+MAX_SAMPLE = 100_000
+MAX_ENUMERATED_ARRANGEMENTS = 10_000_000
 
 
 def close(a: float, b: float) -> bool:
@@ -39,12 +45,32 @@ def not_above(a: float, b: float) -> bool:
 class PlannerSettings:
     """Knobs of the game planners (defaults as in the paper's section IV-C)."""
 
-    solver: str = "exact"  # exact | enumerate | sampled
-    sample_actions: int = 1000
-    sample_arrangements: int = 1000
-    secure_max_actions: int = 720  # beyond this the secure strategy samples A_v (and says so)
-    enumerate_max_arrangements: int = 2_000_000
-    enumerate_max_actions: int = 5040  # 7 aisles
+    solver: str = knob("str", "exact", "Game solver.", choices=SOLVERS)
+    sample_actions: int = knob("int", 1000, "sampled: cap on |A_v|.", minimum=1, maximum=MAX_SAMPLE)
+    sample_arrangements: int = knob(
+        "int", 1000, "sampled: cap on |A_p|.", minimum=1, maximum=MAX_SAMPLE
+    )
+    secure_max_actions: int = knob(
+        "int",
+        720,
+        "exact secure lists A_v up to this size, else samples it (decision marked approximate).",
+        minimum=1,
+        maximum=MAX_SAMPLE,
+    )
+    enumerate_max_arrangements: int = knob(
+        "int",
+        2_000_000,
+        "enumerate: refuse larger A_p.",
+        minimum=1,
+        maximum=MAX_ENUMERATED_ARRANGEMENTS,
+    )
+    enumerate_max_actions: int = knob(
+        "int",
+        5040,
+        "enumerate: refuse larger A_v (5040 = 7! traversals).",
+        minimum=1,
+        maximum=MAX_SAMPLE,
+    )
 
 
 @dataclass(frozen=True)

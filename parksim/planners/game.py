@@ -35,8 +35,6 @@ from parksim.planners.worst_case import (
     unvisited_index,
 )
 
-SOLVERS = ("exact", "enumerate", "sampled")
-
 
 def _park_cost(ctx: PlanContext, knowledge: Knowledge) -> float:
     return ctx.costs.park_cost(knowledge.here) if knowledge.free_here() > 0 else INF

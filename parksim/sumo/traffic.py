@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from parksim.occupancy import TRAFFIC_STREAM
 from parksim.scenario import TrafficSettings
+from parksim.streams import TRAFFIC_STREAM
 from parksim.sumo.netgen import NetMap
 
 FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen

@@ -1,0 +1,218 @@
+"""What a scenario's keys mean together: the door and sides on this lot, the occupancy.
+
+Each key alone was checked against its knob (:mod:`parksim.scenario.schema`); these checks need
+several keys or the built lot, and speak in the same ``FILE: section.key: expected X`` form.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from parksim.knobs import Knob
+from parksim.lot import CORNERS, SIDE_VALUES, Layout, LayoutError, Lot, node_id
+from parksim.scenario.model import lot_for
+from parksim.scenario.schema import ScenarioError, Shown, check_key, fail
+from parksim.scenario.settings import OccupancySpec, TrafficSettings
+
+_NODE = re.compile(r"^r(\d{1,9})c(\d{1,9})$")
+_ROW = re.compile(r"^r(\d{1,9})$")
+POINT = Knob("point", None, "A named point, [x, y].")
+# exp(-d / scale) underflows to zero past d / scale ~ 745; keep the nearest spot well inside.
+MAX_DOOR_SCALE_RATIO = 500.0
+
+
+def _corner_node(corner: str, rows: int, cols: int) -> str:
+    row = rows if corner.startswith("bottom") else 1
+    return node_id(row, cols if corner.endswith("right") else 1)
+
+
+def _check_near_lot(
+    source: str, key: str, point: tuple[float, float], rows: int, cols: int, raw: dict[str, Any]
+) -> None:
+    """A point within ten gaps of the lot: far points only make every cost overflow."""
+    width, depth = (cols - 1) * raw["col_gap"], (rows - 1) * raw["row_gap"]
+    margin = max(raw["col_gap"], raw["row_gap"]) * 10
+    if not (-margin <= point[0] <= width + margin and -margin <= point[1] <= depth + margin):
+        raise fail(
+            source,
+            "layout",
+            key,
+            f"a point near the lot (x in [{-margin:g}, {width + margin:g}],"
+            f" y in [{-margin:g}, {depth + margin:g}])",
+            Shown(list(point)),
+        )
+
+
+def resolve_layout(source: str, raw: dict[str, Any]) -> Layout:
+    rows, cols = raw["rows"], raw["columns"]
+    door = raw["door"]
+    if isinstance(door, str):
+        if door in CORNERS:
+            door = _corner_node(door, rows, cols)
+        m = _NODE.match(door)
+        if not m or not (1 <= int(m[1]) <= rows and 1 <= int(m[2]) <= cols):
+            raise fail(
+                source,
+                "layout",
+                "door",
+                f"a node id of the {rows}x{cols} lot (r1c1..r{rows}c{cols}), a corner"
+                f" ({', '.join(CORNERS)}) or [x, y]",
+                raw["door"],
+            )
+        door = ((int(m[2]) - 1) * raw["col_gap"], (int(m[1]) - 1) * raw["row_gap"])
+    else:
+        _check_near_lot(source, "door", door, rows, cols, raw)
+    sides = {}
+    for key, value in raw["sides"].items():
+        where = f"sides.{key}"
+        m_node, m_row = _NODE.match(key), _ROW.match(key)
+        if not (
+            (m_node and 1 <= int(m_node[1]) <= rows and 2 <= int(m_node[2]) <= cols - 1)
+            or (m_row and 1 <= int(m_row[1]) <= rows)
+        ):
+            raise fail(
+                source,
+                "layout",
+                where,
+                f"a spot node (r1c2..r{rows}c{cols - 1}) or a row (r1..r{rows}) of the"
+                f" {rows}x{cols} lot as the key",
+                Shown(repr(key)),
+            )
+        if isinstance(value, int) and not isinstance(value, bool) and value in (0, 1, 2):
+            value = {0: "", 1: "u", 2: "ud"}[value]
+        if not isinstance(value, str) or value not in SIDE_VALUES:
+            raise fail(source, "layout", where, "'ud', 'u', 'd', '' or a count 0..2", value)
+        sides[key] = value
+    points = {}
+    for name, value in raw["points"].items():
+        point = check_key(source, "layout.points", name, POINT, value)
+        if isinstance(point, str):
+            raise fail(source, "layout.points", name, "[x, y]", value)
+        _check_near_lot(source, f"points.{name}", point, rows, cols, raw)
+        points[name] = point
+    try:
+        layout = Layout(
+            rows=rows,
+            columns=cols,
+            row_gap=raw["row_gap"],
+            col_gap=raw["col_gap"],
+            entrance=raw["entrance"],
+            door=door,
+            spots_per_node=raw["spots_per_node"],
+            sides=tuple(sorted(sides.items())),
+            points=tuple(sorted(points.items())),
+        )
+        lot = lot_for(layout)
+    except LayoutError as err:  # Layout checks the same knobs: nothing should reach here
+        raise ScenarioError(f"{source}: {err}") from None
+    if lot.n_spots == 0:
+        raise ScenarioError(
+            f"{source}: layout: expected a lot with at least one spot, got none"
+            f" (spots_per_node = {raw['spots_per_node']}"
+            + (", and layout.sides adds none)" if sides else ")")
+        )
+    return layout
+
+
+def resolve_occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySpec:
+    spec = OccupancySpec(raw["mode"], raw["free"], raw["free_count"], raw["free_fraction"])
+    if spec.mode == "fixed":
+        for key in ("free_count", "free_fraction"):
+            if raw[key] is not None:
+                raise fail(
+                    source,
+                    "occupancy",
+                    key,
+                    "no free_count or free_fraction with mode = 'fixed' (list the spots in"
+                    " occupancy.free)",
+                    raw[key],
+                )
+        resolve_free_spots(lot, spec.free, source)
+    else:
+        if spec.free:
+            raise fail(
+                source,
+                "occupancy",
+                "free",
+                "no list with mode = 'random' (set mode = 'fixed' to list the free spots)",
+                list(spec.free),
+            )
+        if spec.free_count is not None and spec.free_fraction is not None:
+            raise ScenarioError(
+                f"{source}: occupancy: expected free_count or free_fraction, got both"
+                f" ({spec.free_count} and {spec.free_fraction})"
+            )
+        if spec.free_count is not None and spec.free_count > lot.n_spots:
+            raise fail(
+                source,
+                "occupancy",
+                "free_count",
+                f"at most {lot.n_spots} (the spots the lot holds)",
+                spec.free_count,
+            )
+        if spec.free_count is None and spec.free_fraction is None:
+            spec = OccupancySpec("random", (), None, 0.2)
+    return spec
+
+
+def resolve_free_spots(
+    lot: Lot, free: tuple[str, ...], source: str = "<occupancy>"
+) -> frozenset[str]:
+    """Spot ids of a fixed occupancy; a node id names its next spot not yet listed."""
+    spots = {s.id for s in lot.spots}
+    chosen: set[str] = set()
+    listed: dict[str, int] = {}
+    for item in free:
+        listed[item] = listed.get(item, 0) + 1
+        if item in spots:
+            if item in chosen:
+                raise fail(
+                    source,
+                    "occupancy",
+                    "free",
+                    f"spot {item} at most once",
+                    Shown(
+                        f"it {listed[item]} times" if listed[item] > 1 else "it again via its node"
+                    ),
+                )
+            chosen.add(item)
+        elif item in lot.nodes and lot.nodes[item].kind == "spot" and lot.capacity(item) > 0:
+            left = [f"{item}{s}" for s in lot.nodes[item].sides if f"{item}{s}" not in chosen]
+            if not left:
+                raise fail(
+                    source,
+                    "occupancy",
+                    "free",
+                    f"node {item} at most {lot.capacity(item)} time(s) (the spots it holds,"
+                    " with its spot ids listed)",
+                    Shown(f"it {listed[item]} times"),
+                )
+            chosen.add(left[0])
+        else:
+            first = lot.spot_nodes[0]
+            raise fail(
+                source,
+                "occupancy",
+                "free",
+                f"spot ids or spot nodes of the lot (e.g. {lot.spots[0].id} or {first})",
+                item,
+            )
+    return frozenset(chosen)
+
+
+def check_traffic(source: str, traffic: TrafficSettings, lot: Lot) -> None:
+    """Door-weighted spot choice needs a scale at which some spot keeps a non-zero weight."""
+    if traffic.spot_choice != "door":
+        return
+    nearest = min(lot.distance_to(nid, lot.door) for nid in lot.spot_nodes)
+    least = nearest / MAX_DOOR_SCALE_RATIO
+    if traffic.door_scale_m < least:
+        raise fail(
+            source,
+            "traffic",
+            "door_scale_m",
+            f"a number >= {least:g} for this lot (the nearest spot is {nearest:g} m from the"
+            " door; a smaller scale gives every spot zero weight)",
+            traffic.door_scale_m,
+        )

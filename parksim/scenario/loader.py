@@ -1,0 +1,124 @@
+"""Reading a scenario: parse the TOML, check every section, resolve what keys mean together."""
+
+from __future__ import annotations
+
+import hashlib
+import tomllib
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from parksim.costs import CostSettings, build_costs
+from parksim.planners import PlannerSettings, strategy_names
+from parksim.scenario.domain import check_traffic, resolve_layout, resolve_occupancy
+from parksim.scenario.model import Scenario, lot_for
+from parksim.scenario.schema import SCHEMA, ScenarioError, fail, read_section
+from parksim.scenario.seeds import seed_range
+from parksim.scenario.settings import EpisodeSettings, SweepSpec, TrafficSettings
+
+
+def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: str = "") -> Scenario:
+    """Build a scenario from parsed TOML (or JSON) data, validating every key."""
+    if not isinstance(data, Mapping):
+        raise ScenarioError(f"{source}: expected a table of sections, got {type(data).__name__}")
+    top = read_section(source, data, "")
+    if "layout" not in data:
+        raise ScenarioError(
+            f"{source}: layout: expected a [layout] table (with rows and columns), got nothing"
+            " (the table is missing)"
+        )
+    for name in SCHEMA:
+        if name:
+            read_section(source, data, name)  # unknown keys and types, before anything is built
+    layout = resolve_layout(source, read_section(source, data, "layout"))
+    lot = lot_for(layout)
+    costs_raw = read_section(source, data, "costs")
+    points = dict(layout.points)
+    if costs_raw["target"] != "door" and costs_raw["target"] not in points:
+        raise fail(
+            source,
+            "costs",
+            "target",
+            "'door' or one of the layout's points ("
+            + (", ".join(points) if points else "none declared in [layout.points]")
+            + ")",
+            costs_raw["target"],
+        )
+    costs = CostSettings(**costs_raw)
+    try:
+        build_costs(lot, costs)
+    except ValueError as err:
+        raise ScenarioError(f"{source}: {err}") from None
+    planner_raw = read_section(source, data, "planner")
+    strategy = planner_raw.pop("strategy")
+    sweep_raw = read_section(source, data, "sweep")
+    known_strategies = strategy_names()
+    for s in sweep_raw["strategies"]:
+        if s not in known_strategies:
+            expected = f"strategies from {', '.join(known_strategies)}"
+            raise fail(source, "sweep", "strategies", expected, s)
+    for occ in sweep_raw["occupancy"]:
+        if not 0 <= occ <= 1:
+            raise fail(source, "sweep", "occupancy", "occupied fractions in [0, 1]", occ)
+    try:
+        seed_range(sweep_raw["seeds"])
+    except ValueError as err:
+        raise ScenarioError(f"{source}: sweep.seeds: {err}") from None
+    traffic = TrafficSettings(**read_section(source, data, "traffic"))
+    check_traffic(source, traffic, lot)
+    if not digest:
+        digest = hashlib.sha256(repr(sorted(_flatten(data))).encode()).hexdigest()
+    return Scenario(
+        name=top["name"] or Path(source).stem,
+        source=source,
+        layout=layout,
+        costs=costs,
+        occupancy=resolve_occupancy(source, read_section(source, data, "occupancy"), lot),
+        strategy=strategy,
+        planner=PlannerSettings(**planner_raw),
+        episode=EpisodeSettings(**read_section(source, data, "episode")),
+        traffic=traffic,
+        sweep=SweepSpec(
+            strategies=sweep_raw["strategies"],
+            seeds=sweep_raw["seeds"],
+            occupancy=sweep_raw["occupancy"],
+            backend=sweep_raw["backend"],
+            workers=sweep_raw["workers"],
+        ),
+        digest=digest,
+        description=top["description"],
+        raw=data,
+    )
+
+
+def _flatten(data: Any, prefix: str = "") -> list[tuple[str, str]]:
+    if isinstance(data, Mapping):
+        out = []
+        for k, v in data.items():
+            out.extend(_flatten(v, f"{prefix}.{k}" if prefix else str(k)))
+        return out
+    return [(prefix, repr(data))]
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file."""
+    path = Path(path)
+    if not path.exists():
+        raise ScenarioError(f"{path}: no such scenario file")
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a directory, expected a scenario file (.toml)")
+    try:
+        content = path.read_bytes()
+    except OSError as err:
+        raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
+    try:
+        data = tomllib.loads(content.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not UTF-8 text") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(f"{path}: malformed TOML: {err}") from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: malformed TOML: nested too deeply") from None
+    except ValueError as err:  # e.g. an integer of more digits than Python converts
+        raise ScenarioError(f"{path}: malformed TOML: {err}") from None
+    return parse_scenario(data, str(path), hashlib.sha256(content).hexdigest())

@@ -1,0 +1,42 @@
+"""The work an episode may take, estimated before it starts, so that none runs for days.
+
+The exact secure strategy lists up to ``planner.secure_max_actions`` traversals and searches each
+over the lot's nodes at every decision, and an episode makes at most one decision per node: its
+work grows as traversals x nodes^2. On one core a unit of that work takes about 0.1-0.4 us, so
+the limit below is about an hour in the worst case (parking early makes most episodes far
+shorter). A scenario beyond it is refused with one line instead of running out of time.
+"""
+
+from __future__ import annotations
+
+import math
+
+from parksim.scenario.model import Scenario
+from parksim.scenario.schema import ScenarioError
+
+MAX_EPISODE_WORK = 1e10
+
+
+def episode_work(scenario: Scenario, strategy_name: str, solver: str | None = None) -> float:
+    """The worst-case work of one episode, in traversal-node steps (0: not estimated)."""
+    solver = solver or scenario.planner.solver
+    if strategy_name != "secure" or solver != "exact":
+        return 0.0
+    layout = scenario.layout
+    cap = scenario.planner.secure_max_actions
+    orders = cap if layout.rows > 12 else min(math.factorial(layout.rows), cap)
+    nodes = layout.rows * layout.columns + 1
+    return float(orders) * nodes * nodes
+
+
+def check_work(scenario: Scenario, strategy_name: str, solver: str | None, where: str) -> None:
+    """Refuse an episode whose estimated work exceeds :data:`MAX_EPISODE_WORK`."""
+    work = episode_work(scenario, strategy_name, solver)
+    if work > MAX_EPISODE_WORK:
+        layout = scenario.layout
+        raise ScenarioError(
+            f"{where}: expected a lot the exact secure strategy searches in bounded time"
+            f" (at most {MAX_EPISODE_WORK:.0e} traversal-node steps), got about {work:.1e} on"
+            f" the {layout.rows}x{layout.columns} lot: use a smaller lot, a lower"
+            " planner.secure_max_actions or another strategy"
+        )

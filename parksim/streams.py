@@ -1,0 +1,19 @@
+"""Random streams of an episode: one independent generator per purpose, all from the seed.
+
+The occupancy draw, the planners' draws and the SUMO background traffic each use their own
+stream, so that a strategy drawing more numbers never changes what the others see (paired
+comparison across strategies and backends).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+OCCUPANCY_STREAM = 1
+PLANNER_STREAM = 2
+TRAFFIC_STREAM = 3
+
+
+def stream(seed: int, which: int) -> np.random.Generator:
+    """An independent generator for one purpose of one episode."""
+    return np.random.default_rng([int(seed), which])
