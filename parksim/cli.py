@@ -1,7 +1,8 @@
 """The ``parksim`` command line.
 
 Bad input (a missing file, a malformed scenario or state, an unknown strategy) ends with one
-line on standard error naming the problem and exit code 2, never a traceback.
+line on standard error naming the problem and exit code 2, never a traceback. An episode that
+fails while running (outcome ``error``) is reported and ends with exit code 1.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from parksim import __version__
 from parksim.errors import BadInput, InputError
 
 EXIT_BAD_INPUT = 2
+EXIT_EPISODE_FAILED = 1  # `run`: the episode ended as an error (its record says which)
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
@@ -113,6 +115,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(_summary(record))
         if args.plot:
             print(f"picture    {args.plot}")
+    if record.outcome == "error":  # the episode failed: said on stderr and in the exit code
+        print(f"parksim: episode failed: {record.error}", file=sys.stderr)
+        return EXIT_EPISODE_FAILED
     return 0
 
 

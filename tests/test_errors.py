@@ -538,3 +538,41 @@ def test_subprocess_bad_state_on_stdin():
     assert result.stderr == (
         "parksim: error: <stdin>: counter: expected a whole number >= 0, got -2\n"
     )
+
+
+def test_run_exits_1_when_the_episode_ends_as_an_error(monkeypatch, capsys):
+    """An episode that fails while running is not a success: exit 1 and the error on stderr."""
+    from dataclasses import replace
+
+    import parksim.episode
+
+    real = parksim.episode.run_episode
+
+    def failing(*args, **kwargs):
+        return replace(real(*args, **kwargs), outcome="error", error="SUMO stopped answering")
+
+    monkeypatch.setattr(parksim.episode, "run_episode", failing)
+    assert main(["run", PAPER_IVA]) == 1
+    captured = capsys.readouterr()
+    assert "outcome    error" in captured.out
+    assert captured.err == "parksim: episode failed: SUMO stopped answering\n"
+
+
+@pytest.mark.parametrize(
+    ("argv", "expected"),
+    [
+        (
+            ["--solver", "enumerate", "--strategies", "guarded,meek"],
+            "--solver: 'enumerate' cannot run this lot: A_p has",
+        ),
+        (["--strategies", "secure"], ": secure: expected a lot the exact secure strategy"),
+    ],
+)
+def test_a_sweep_nothing_can_run_is_refused_before_it_starts(tmp_path, capsys, argv, expected):
+    scenario = tmp_path / "big.toml"
+    rows = "100" if "secure" in argv else "5"
+    scenario.write_text(f"[layout]\nrows = {rows}\ncolumns = 1000\n")
+    out = tmp_path / "out.csv"
+    message = bad_input(capsys, ["sweep", str(scenario), "--seeds", "2", "--out", str(out)] + argv)
+    assert expected in message
+    assert not out.exists()

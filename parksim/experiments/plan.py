@@ -134,6 +134,54 @@ def realised_occupancy(scenario: Scenario) -> float:
     return occupancy_key(1.0 - free_spot_count(lot, scenario.occupancy) / lot.n_spots)
 
 
+def _check_enumerate_fits(
+    scenario: Scenario,
+    strategies: Sequence[str],
+    solver: str | None,
+    occupancies: Sequence[float],
+    own: bool,
+) -> None:
+    """Refuse before starting a sweep whose first decision the enumerate solver would refuse.
+
+    The first decision lists every traversal of the lot (A_v) and every arrangement of the
+    counter's free spots (A_p); when either exceeds the planner's limit, every row would be an
+    error, so the sweep is refused with the line ``parksim run`` gives.
+    """
+    import numpy as np
+
+    from parksim.knowledge import Knowledge
+    from parksim.occupancy import free_spot_count
+    from parksim.planners import actions as act
+
+    if (solver or scenario.planner.solver) != "enumerate":
+        return
+    if not any(strategy(name).takes_solver for name in strategies):
+        return
+    where = "--solver" if solver else f"{scenario.source}: planner.solver"
+    lot, settings = scenario.lot(), scenario.planner
+    at_corner = Knowledge.at_entrance(0).arrive(lot.entrance_corner, 0, 0)
+    traversals = act.count_vehicle_actions(lot, at_corner)
+    problem = ""
+    if traversals > settings.enumerate_max_actions:
+        problem = f"A_v has {traversals} traversals (limit {settings.enumerate_max_actions})"
+    capacity = np.array([lot.capacity(nid) for nid in lot.spot_nodes])
+    specs = (
+        [scenario.occupancy] if own else [scenario.with_occupancy(f).occupancy for f in occupancies]
+    )
+    for spec in specs:
+        if problem:
+            break
+        arrangements = act.count_lot_actions(capacity, free_spot_count(lot, spec))
+        if arrangements > settings.enumerate_max_arrangements:
+            problem = (
+                f"A_p has {arrangements} arrangements (limit {settings.enumerate_max_arrangements})"
+            )
+    if problem:
+        raise PlanError(
+            f"{where}: 'enumerate' cannot run this lot: {problem}: use the exact or sampled solver"
+        )
+
+
 SUMO_MODULES = ("libsumo", "sumolib")
 
 
@@ -193,6 +241,7 @@ def plan_sweep(
         occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
     if solver is not None:
         check_solver(solver)
+    _check_enumerate_fits(scenario, strategies, solver, occ, own)
     workers = spec.workers if workers is None else workers
     if workers < 1:
         raise PlanError(f"--workers: expected at least 1, got {workers}")
