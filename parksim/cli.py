@@ -18,7 +18,7 @@ from parksim import __version__
 from parksim.errors import BadInput, InputError
 
 EXIT_BAD_INPUT = 2
-EXIT_EPISODE_FAILED = 1  # `run`: the episode ended as an error (its record says which)
+EXIT_EPISODE_ERROR = 1  # `run`: the episode ended as an error (its record says which)
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
@@ -117,7 +117,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             print(f"picture    {args.plot}")
     if record.outcome == "error":  # the episode failed: said on stderr and in the exit code
         print(f"parksim: episode failed: {record.error}", file=sys.stderr)
-        return EXIT_EPISODE_FAILED
+        return EXIT_EPISODE_ERROR
     return 0
 
 

@@ -217,7 +217,7 @@ SCENARIO_CASES = {
     ),
     "seeds_too_many": (
         LOT + "[sweep]\nseeds = '0..99999999999'\n",
-        ["sweep.seeds: expected at most 1000000 seeds", "got '0..99999999999'"],
+        ["sweep.seeds: expected at most 100000 seeds", "got '0..99999999999'"],
     ),
     "seed_too_large": (
         LOT + "[sweep]\nseeds = '1,12345678901234567890123'\n",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-MAX_SEEDS = 1_000_000  # a sweep of a million episodes per strategy is days of work already
+MAX_SEEDS = 100_000  # with five strategies 500,000 episodes: about a day of work on one core
 MAX_SEED = 2**63 - 1  # what numpy's seed sequence takes without complaint
 _MAX_DIGITS = 19
 

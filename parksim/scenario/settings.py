@@ -153,7 +153,7 @@ class SweepSpec:
     seeds: str = knob(
         "str",
         "0..49",
-        "Seeds: 'A..B' (inclusive), a count 'N' (0..N-1) or 'a,b,c'; at most 1000000 seeds,"
+        "Seeds: 'A..B' (inclusive), a count 'N' (0..N-1) or 'a,b,c'; at most 100000 seeds,"
         " each below 2**63.",
     )
     occupancy: tuple[float, ...] = knob(
