@@ -53,14 +53,14 @@ class CostSettings:
     w_running: float = knob(
         "float",
         1.0,
-        "Weight w_r of the running cost (at most 1e6, so that every J stays finite).",
+        "Weight w_r of the running cost (bounded so that every J stays finite).",
         minimum=0,
         maximum=MAX_WEIGHT,
     )
     w_terminal: float = knob(
         "float",
         10.0,
-        "Weight w_t of the terminal cost (at most 1e6, so that every J stays finite).",
+        "Weight w_t of the terminal cost (bounded so that every J stays finite).",
         minimum=0,
         maximum=MAX_WEIGHT,
     )

@@ -19,7 +19,7 @@ from parksim.scenario.domain import resolve_free_spots
 from parksim.scenario.keys import keys_table
 from parksim.scenario.loader import load_scenario, parse_scenario
 from parksim.scenario.model import Scenario
-from parksim.scenario.schema import SCHEMA, Key, ScenarioError
+from parksim.scenario.schema import SCHEMA, ScenarioError
 from parksim.scenario.seeds import parse_seeds, seed_range
 from parksim.scenario.settings import EpisodeSettings, OccupancySpec, SweepSpec, TrafficSettings
 from parksim.scenario.work import MAX_EPISODE_WORK, check_work, episode_work
@@ -28,7 +28,6 @@ __all__ = [
     "MAX_EPISODE_WORK",
     "SCHEMA",
     "EpisodeSettings",
-    "Key",
     "OccupancySpec",
     "Scenario",
     "ScenarioError",

@@ -23,8 +23,6 @@ class ScenarioError(InputError):
     """A scenario (or decision state) that cannot be used; the message says why and where."""
 
 
-Key = Knob  # the name the schema's readers know a knob by
-
 # Knobs that configure the scenario itself rather than one settings object.
 TOP_LEVEL = {
     "name": Knob("str", None, "Scenario name (defaults to the file name)."),
