@@ -95,6 +95,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
     _check_run_strategy(args, scenario)
+    if args.backend == "sumo":
+        from parksim.experiments.plan import check_sumo_speed
+
+        check_sumo_speed(scenario)
     options: dict = {"gui": True} if getattr(args, "gui", False) else {}
     if args.trace:
         options["on_decision"] = _tracer(args, scenario)

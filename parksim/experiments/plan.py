@@ -182,6 +182,28 @@ def _check_enumerate_fits(
         )
 
 
+SUMO_DECEL = 4.5  # m/s^2: the deceleration of SUMO's DEFAULT_VEHTYPE, which the ego copies
+
+
+def check_sumo_speed(scenario: Scenario) -> None:
+    """Refuse an ego speed at which SUMO cannot stop the car within one aisle segment.
+
+    A faster ego is told about a free spot too late to brake for it and drives past every one
+    (the episode would end ``no_spot`` with spots free): v^2 / (2 decel) must fit in a segment.
+    """
+    from parksim.sumo.netgen import NetMap
+
+    segment = NetMap(scenario.lot()).segment_length
+    fastest = math.sqrt(2 * SUMO_DECEL * segment)
+    speed = scenario.episode.speed_mps
+    if speed > fastest:
+        raise PlanError(
+            f"{scenario.source}: episode.speed_mps: expected at most {fastest:.3g} on the SUMO"
+            f" backend for this lot (the ego must be able to stop within one {segment:g} m aisle"
+            f" segment), got {speed:g}"
+        )
+
+
 SUMO_MODULES = ("libsumo", "sumolib")
 
 
@@ -222,6 +244,8 @@ def plan_sweep(
             f"--backend sumo: SUMO is not installed here (no {', '.join(missing_sumo())} module);"
             " install libsumo and sumolib, or use --backend graph"
         )
+    if backend == "sumo":
+        check_sumo_speed(scenario)
     for name in strategies:
         try:
             strategy(name, backend, "--strategies")

@@ -72,7 +72,8 @@ class EpisodeSettings:
     speed_mps: float = knob(
         "float",
         4.0,
-        "Ego speed in the lot (graph backend's clock; SUMO's max speed).",
+        "Ego speed in the lot (graph backend's clock; SUMO's max speed). On the SUMO backend at"
+        " most sqrt(2 x 4.5 m/s^2 x the aisle segment), so that the ego can stop for a spot.",
         minimum=MIN_SPEED_MPS,
         maximum=MAX_SPEED_MPS,
     )
