@@ -16,9 +16,8 @@ import math
 
 from parksim.lot import Lot
 from parksim.scenario import OccupancySpec, ScenarioError, resolve_free_spots
+from parksim.scenario.settings import MAX_ARRANGEMENTS as MAX_ARRANGEMENTS
 from parksim.streams import OCCUPANCY_STREAM, stream
-
-MAX_ARRANGEMENTS = 100_000  # exhaustive mode refuses lots with more arrangements than this
 
 
 def free_spot_count(lot: Lot, spec: OccupancySpec) -> int:

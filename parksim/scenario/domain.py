@@ -6,6 +6,7 @@ several keys or the built lot, and speak in the same ``FILE: section.key: expect
 
 from __future__ import annotations
 
+import math
 import re
 from typing import Any
 
@@ -13,7 +14,7 @@ from parksim.knobs import Knob
 from parksim.lot import CORNERS, SIDE_VALUES, Layout, LayoutError, Lot, node_id
 from parksim.scenario.model import lot_for
 from parksim.scenario.schema import ScenarioError, Shown, check_key, fail
-from parksim.scenario.settings import OccupancySpec, TrafficSettings
+from parksim.scenario.settings import MAX_ARRANGEMENTS, OccupancySpec, TrafficSettings
 
 _NODE = re.compile(r"^r(\d{1,9})c(\d{1,9})$")
 _ROW = re.compile(r"^r(\d{1,9})$")
@@ -135,7 +136,7 @@ def resolve_occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySp
                 source,
                 "occupancy",
                 "free",
-                "no list with mode = 'random' (set mode = 'fixed' to list the free spots)",
+                f"no list with mode = {spec.mode!r} (set mode = 'fixed' to list the free spots)",
                 list(spec.free),
             )
         if spec.free_count is not None and spec.free_fraction is not None:
@@ -151,9 +152,33 @@ def resolve_occupancy(source: str, raw: dict[str, Any], lot: Lot) -> OccupancySp
                 f"at most {lot.n_spots} (the spots the lot holds)",
                 spec.free_count,
             )
-        if spec.free_count is None and spec.free_fraction is None:
+        if spec.mode == "exhaustive":
+            _check_exhaustive(source, spec, lot)
+        elif spec.free_count is None and spec.free_fraction is None:
             spec = OccupancySpec("random", (), None, 0.2)
     return spec
+
+
+def _check_exhaustive(source: str, spec: OccupancySpec, lot: Lot) -> None:
+    """Exhaustive mode: a free_count, and no more arrangements than the stated limit."""
+    if spec.free_count is None:
+        raise fail(
+            source,
+            "occupancy",
+            "free_count",
+            "a count with mode = 'exhaustive' (free_fraction is for mode = 'random')",
+            Shown("nothing"),
+        )
+    count = math.comb(lot.n_spots, spec.free_count)
+    if count > MAX_ARRANGEMENTS:
+        raise fail(
+            source,
+            "occupancy",
+            "free_count",
+            f"at most {MAX_ARRANGEMENTS:,} arrangements with mode = 'exhaustive'"
+            f" (C({lot.n_spots}, {spec.free_count}) = {count:,})",
+            spec.free_count,
+        )
 
 
 def resolve_free_spots(

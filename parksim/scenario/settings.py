@@ -22,6 +22,7 @@ MIN_STEP_S = 0.001  # SUMO counts time in milliseconds: a shorter step is zero t
 MAX_STEP_S = 10.0
 MIN_DOOR_SCALE_M = 1.0
 MAX_WORKERS = 256
+MAX_ARRANGEMENTS = 100_000  # exhaustive mode refuses lots with more arrangements than this
 MAX_STAY_S = 1e8  # three years: every draw stays finite and far beyond any episode
 
 
@@ -32,8 +33,9 @@ class OccupancySpec:
     mode: str = knob(
         "str",
         "random",
-        "'fixed' (the spots listed in free) or 'random'.",
-        choices=("fixed", "random"),
+        "'fixed' (the spots listed in free), 'random', or 'exhaustive' (seed i is the i-th"
+        " set of free_count free spots: seeds 0..C(N, k)-1 run every one once).",
+        choices=("fixed", "random", "exhaustive"),
     )
     free: tuple[str, ...] = knob(
         "list[str]",
@@ -43,7 +45,11 @@ class OccupancySpec:
         field_default=(),
     )
     free_count: int | None = knob(
-        "int", None, "random: number of free spots.", minimum=0, maximum=MAX_SPOTS
+        "int",
+        None,
+        "random, exhaustive: number of free spots.",
+        minimum=0,
+        maximum=MAX_SPOTS,
     )
     free_fraction: float | None = knob(
         "float", None, "random: fraction of spots free.", minimum=0, maximum=1
