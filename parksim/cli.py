@@ -1,7 +1,8 @@
 """The ``parksim`` command line.
 
 Bad input (a missing file, a malformed scenario or state, an unknown strategy) ends with one
-line on standard error naming the problem and exit code 2, never a traceback.
+line on standard error naming the problem and exit code 2, never a traceback. An episode that
+fails while running (outcome ``error``) is reported and ends with exit code 1.
 """
 
 from __future__ import annotations
@@ -13,14 +14,10 @@ import sys
 from collections.abc import Callable, Sequence
 
 from parksim import __version__
-from parksim.errors import InputError
+from parksim.errors import BadInput, InputError
 
 EXIT_BAD_INPUT = 2
-EXIT_EPISODE_ERROR = 1  # parksim run: the episode's outcome is error (see its error line)
-
-
-class BadInput(InputError):
-    """Raised by a command for input it cannot use."""
+EXIT_EPISODE_ERROR = 1  # `run`: the episode ended as an error (its record says which)
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
@@ -57,9 +54,12 @@ def _summary(record) -> str:
 
 def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
     from parksim.planners import strategy
+    from parksim.scenario import check_work
 
     where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
-    strategy(args.strategy or scenario.strategy, args.backend, where)
+    name = args.strategy or scenario.strategy
+    strategy(name, args.backend, where)
+    check_work(scenario, name, args.solver, where)
 
 
 def _tracer(args: argparse.Namespace, scenario):
@@ -103,8 +103,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     _check_run_strategy(args, scenario)
     if args.backend == "sumo":
+        from parksim.experiments.plan import check_sumo_speed
         from parksim.saturation import scenario_warnings
 
+        check_sumo_speed(scenario)
         for line in scenario_warnings(scenario):
             print(f"parksim: warning: {line}", file=sys.stderr)
     options: dict = {"gui": True} if getattr(args, "gui", False) else {}
@@ -127,8 +129,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(_summary(record))
         if plot_path is not None:
             print(f"picture    {plot_path}")
-    # an episode that ended in error is not bad input (exit 2) but a failed run
-    return EXIT_EPISODE_ERROR if record.outcome == "error" else 0
+    if record.outcome == "error":  # the episode failed: said on stderr and in the exit code
+        print(f"parksim: episode failed: {record.error}", file=sys.stderr)
+        return EXIT_EPISODE_ERROR
+    return 0
 
 
 # --- decide ------------------------------------------------------------------------------
@@ -220,8 +224,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    # Run the imported module's main, not this __main__ copy: errors raised as
-    # parksim.cli.BadInput elsewhere (e.g. by the SUMO backend) must match the class caught here.
+    # Run the imported module's main, not this __main__ copy, so that there is one parser.
     from parksim.cli import main as _main
 
     sys.exit(_main())

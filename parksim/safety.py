@@ -68,39 +68,6 @@ def child_folder(root: str | Path, name: str) -> Path:
     return root_path / name
 
 
-def scenario_folders(scenarios_dir: str | Path, out_root: str | Path) -> list[tuple[Any, Path]]:
-    """Every scenario of ``scenarios_dir`` with the folder its net goes to (``out_root/NAME``),
-    all checked before anything is built: a folder of scenarios, plain and distinct names."""
-    from parksim.scenario import ScenarioError, load_scenario
-
-    folder = Path(scenarios_dir)
-    if not folder.is_dir():
-        raise ScenarioError(f"{folder}: no such folder of scenario files (--scenarios)")
-    paths = sorted(folder.glob("*.toml"))
-    if not paths:
-        raise ScenarioError(f"{folder}: no scenario files (*.toml) in it (--scenarios)")
-    root = Path(out_root)
-    if root.exists() and not root.is_dir():
-        raise ScenarioError(f"{root}: is a file, expected the output folder (--out)")
-    root.mkdir(parents=True, exist_ok=True)
-    out: list[tuple[Any, Path]] = []
-    names: dict[str, Path] = {}
-    for path in paths:
-        scenario = load_scenario(path)
-        try:
-            target = child_folder(root, scenario.name)
-        except UnsafeInput as err:
-            raise ScenarioError(f"{path}: name: {err}") from None
-        if scenario.name in names:
-            raise ScenarioError(
-                f"{path}: name: expected a name of its own, got {scenario.name!r} as"
-                f" {names[scenario.name]} has"
-            )
-        names[scenario.name] = path
-        out.append((scenario, target))
-    return out
-
-
 def swap_into_place(staging: Path, target: Path) -> None:
     """Rename the finished ``staging`` folder to ``target``; an old ``target`` (a sibling in the
     same output folder) is moved aside first and removed only once the new one is in place."""

@@ -10,7 +10,7 @@ from parksim.episode import BACKENDS
 
 
 def _plan(args: argparse.Namespace):
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.plan import PlanError, plan_sweep
     from parksim.experiments.preflight import check_plan
 
@@ -33,7 +33,7 @@ def _plan(args: argparse.Namespace):
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.outputs import check_sweep_outputs
     from parksim.experiments.preflight import EXIT_FAILED, check_sweep_args
@@ -109,7 +109,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.outputs import check_plot_outputs
     from parksim.experiments.plots import plot_results
     from parksim.experiments.store import ResultsError, read_results

@@ -29,7 +29,7 @@ def max_workers() -> int:
 
 
 def check_sweep_args(args) -> None:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
 
     if args.scheduler is not None and not args.scheduler.strip():
         raise BadInput("--scheduler: expected a scheduler address such as tcp://host:8786, got ''")
@@ -75,8 +75,12 @@ def check_plan(plan: SweepPlan) -> None:
             f" machine's {os.cpu_count()}), got {plan.workers}"
         )
     why = enumerate_refusal(plan)
-    if why:
-        raise PlanError(f"--solver enumerate cannot run this sweep: {why}; use exact or sampled")
+    if why:  # the line `parksim run` gives for the same lot
+        from_file = plan.scenario.planner.solver == "enumerate"
+        where = f"{plan.scenario.source}: planner.solver" if from_file else "--solver"
+        raise PlanError(
+            f"{where}: 'enumerate' cannot run this lot: {why}: use the exact or sampled solver"
+        )
     if plan.backend == "sumo":
         from parksim.saturation import scenario_warnings
 

@@ -4,7 +4,16 @@
 """
 
 from parksim.lot.grid import ENTRANCE, EXIT, SIDES, build_grid, corner_node
-from parksim.lot.layout import CORNERS, Layout, LayoutError
+from parksim.lot.layout import (
+    CORNERS,
+    MAX_COLUMNS,
+    MAX_GAP,
+    MAX_ROWS,
+    MIN_GAP,
+    SIDE_VALUES,
+    Layout,
+    LayoutError,
+)
 from parksim.lot.model import (
     Aisle,
     AisleEntry,
@@ -28,6 +37,11 @@ __all__ = [
     "CORNERS",
     "ENTRANCE",
     "EXIT",
+    "MAX_COLUMNS",
+    "MAX_GAP",
+    "MAX_ROWS",
+    "MIN_GAP",
+    "SIDE_VALUES",
     "SIDES",
     "Aisle",
     "AisleEntry",

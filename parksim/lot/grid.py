@@ -17,8 +17,10 @@ from parksim.lot.model import Aisle, Entrance, Exit, Lot, Node, make_lot
 ENTRANCE = "entrance"  # the entrance node, and the road searching cars arrive by
 EXIT = "leave"  # the road cars leave by
 SIDES = ("u", "d")  # "u": the spot faces row r-1 (towards row 1), "d": faces row r+1
-NODE_ID = re.compile(r"^r(\d+)c(\d+)$")  # groups: row, column
-ROW_KEY = re.compile(r"^r(\d+)$")  # a whole row, as ``layout.sides`` names it
+# At most nine digits: a lot has at most 1000 columns, and a longer number in a scenario's key
+# is refused as not a node instead of reaching int() (which refuses some 4300 digits and more).
+NODE_ID = re.compile(r"^r(\d{1,9})c(\d{1,9})$")  # groups: row, column
+ROW_KEY = re.compile(r"^r(\d{1,9})$")  # a whole row, as ``layout.sides`` names it
 
 
 def node_id(row: int, col: int) -> str:

@@ -44,9 +44,13 @@ import tempfile
 from dataclasses import asdict, dataclass
 from functools import cached_property
 from pathlib import Path
+from typing import TYPE_CHECKING
 from xml.sax.saxutils import quoteattr
 
 from parksim.lot import Lot
+
+if TYPE_CHECKING:
+    from parksim.scenario import Scenario
 
 LANE_WIDTH = 3.2  # m, one lane of a two-way aisle
 STALL_WIDTH = 2.5  # m, the narrowest stall (along the aisle)
@@ -475,6 +479,42 @@ def net_for(scenario) -> NetFiles:
     return cache
 
 
+def _scenario_folders(
+    scenarios_dir: str | Path, out_root: str | Path
+) -> list[tuple[Scenario, Path]]:
+    """Every scenario of ``scenarios_dir`` with the folder its net goes to (``out_root/NAME``),
+    all checked before anything is built: a folder of scenarios, plain and distinct names."""
+    from parksim.safety import UnsafeInput, child_folder
+    from parksim.scenario import ScenarioError, load_scenario
+
+    folder = Path(scenarios_dir)
+    if not folder.is_dir():
+        raise ScenarioError(f"{folder}: no such folder of scenario files (--scenarios)")
+    paths = sorted(folder.glob("*.toml"))
+    if not paths:
+        raise ScenarioError(f"{folder}: no scenario files (*.toml) in it (--scenarios)")
+    root = Path(out_root)
+    if root.exists() and not root.is_dir():
+        raise ScenarioError(f"{root}: is a file, expected the output folder (--out)")
+    root.mkdir(parents=True, exist_ok=True)
+    out: list[tuple[Scenario, Path]] = []
+    names: dict[str, Path] = {}
+    for path in paths:
+        scenario = load_scenario(path)
+        try:
+            target = child_folder(root, scenario.name)
+        except UnsafeInput as err:
+            raise ScenarioError(f"{path}: name: {err}") from None
+        if scenario.name in names:
+            raise ScenarioError(
+                f"{path}: name: expected a name of its own, got {scenario.name!r} as"
+                f" {names[scenario.name]} has"
+            )
+        names[scenario.name] = path
+        out.append((scenario, target))
+    return out
+
+
 def build_all(
     scenarios_dir: str | Path = SCENARIOS_DIR, out_root: str | Path = NETS_DIR
 ) -> list[NetFiles]:
@@ -483,10 +523,10 @@ def build_all(
     Each net is built in a temporary folder inside ``out_root`` and renamed into place, so a
     failed build leaves the old net; nothing outside ``out_root`` is touched.
     """
-    from parksim.safety import scenario_folders, swap_into_place
+    from parksim.safety import swap_into_place
 
     built = []
-    for scenario, target in scenario_folders(scenarios_dir, out_root):
+    for scenario, target in _scenario_folders(scenarios_dir, out_root):
         staging = Path(tempfile.mkdtemp(prefix=f".{scenario.name}.building-", dir=out_root))
         staging.chmod(0o755)  # mkdtemp's folders are private; a net folder is not
         try:
