@@ -1,7 +1,8 @@
 """The ``parksim`` command line.
 
 Bad input (a missing file, a malformed scenario or state, an unknown strategy) ends with one
-line on standard error naming the problem and exit code 2, never a traceback.
+line on standard error naming the problem and exit code 2, never a traceback. An episode that
+fails while running (outcome ``error``) is reported and ends with exit code 1.
 """
 
 from __future__ import annotations
@@ -12,15 +13,11 @@ import os
 import sys
 from collections.abc import Callable, Sequence
 
-from parksim import __version__
-from parksim.errors import InputError
+from parksim.errors import BadInput, InputError
+from parksim.version import __version__
 
 EXIT_BAD_INPUT = 2
-EXIT_EPISODE_ERROR = 1  # parksim run: the episode's outcome is error (see its error line)
-
-
-class BadInput(InputError):
-    """Raised by a command for input it cannot use."""
+EXIT_EPISODE_ERROR = 1  # `run`: the episode ended as an error (its record says which)
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
@@ -53,6 +50,16 @@ def _summary(record) -> str:
     if record.error:
         lines.append(f"error      {record.error}")
     return "\n".join(lines)
+
+
+def _check_run_strategy(args: argparse.Namespace, scenario) -> None:
+    from parksim.planners import strategy
+    from parksim.scenario import check_work
+
+    where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
+    name = args.strategy or scenario.strategy
+    strategy(name, args.backend, where)
+    check_work(scenario, name, args.solver, where)
 
 
 def _tracer(args: argparse.Namespace, scenario):
@@ -97,7 +104,7 @@ def _run_sumo_outputs(args: argparse.Namespace, scenario) -> dict:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from parksim.api import run
-    from parksim.planners import SOLVERS, strategy
+    from parksim.planners import SOLVERS
     from parksim.planners.actions import ActionSpaceTooLarge
     from parksim.safety import MAX_SEED, UnsafeInput, check_display, check_plot_path
     from parksim.scenario import load_scenario
@@ -114,11 +121,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.solver is not None and args.solver not in SOLVERS:
         raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
-    where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
-    strategy(args.strategy or scenario.strategy, args.backend, where)
+    _check_run_strategy(args, scenario)
     if args.backend == "sumo":
+        from parksim.experiments.plan import check_sumo_speed
         from parksim.saturation import scenario_warnings
 
+        check_sumo_speed(scenario)
         for line in scenario_warnings(scenario):
             print(f"parksim: warning: {line}", file=sys.stderr)
     options: dict = {"gui": True} if getattr(args, "gui", False) else {}
@@ -140,8 +148,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(_summary(record))
         if plot_path is not None:
             print(f"picture    {plot_path}")
-    # an episode that ended in error is not bad input (exit 2) but a failed run
-    return EXIT_EPISODE_ERROR if record.outcome == "error" else 0
+    if record.outcome == "error":  # the episode failed: said on stderr and in the exit code
+        print(f"parksim: episode failed: {record.error}", file=sys.stderr)
+        return EXIT_EPISODE_ERROR
+    return 0
 
 
 # --- decide ------------------------------------------------------------------------------
@@ -181,7 +191,7 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
         "--trace", action="store_true", help="print every decision with its worst-case values"
     )
     run.add_argument("--plot", metavar="FILE.png", help="draw the lot, the path and the spot")
-    from parksim.experiments.cli import add_sumo_output_flags
+    from parksim.commands.sweep import add_sumo_output_flags
 
     add_sumo_output_flags(run, "into --sumo-output-dir")
     run.add_argument(
@@ -198,7 +208,11 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
 
 
 # Modules that add subcommands: each has ``register(subparsers)``.
-EXTENSIONS: tuple[str, ...] = ("parksim.sumo.cli", "parksim.experiments.cli", "parksim.osm.cli")
+EXTENSIONS: tuple[str, ...] = (
+    "parksim.commands.sumo",
+    "parksim.commands.sweep",
+    "parksim.commands.osm",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -239,8 +253,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    # Run the imported module's main, not this __main__ copy: errors raised as
-    # parksim.cli.BadInput elsewhere (e.g. by the SUMO backend) must match the class caught here.
+    # Run the imported module's main, not this __main__ copy, so that there is one parser.
     from parksim.cli import main as _main
 
     sys.exit(_main())

@@ -14,20 +14,10 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from parksim.lot import Lot
 from parksim.scenario import OccupancySpec, ScenarioError, resolve_free_spots
-
-OCCUPANCY_STREAM = 1
-PLANNER_STREAM = 2
-TRAFFIC_STREAM = 3
-MAX_ARRANGEMENTS = 100_000  # exhaustive mode refuses lots with more arrangements than this
-
-
-def stream(seed: int, which: int) -> np.random.Generator:
-    """An independent generator for one purpose of one episode."""
-    return np.random.default_rng([int(seed), which])
+from parksim.scenario.settings import MAX_ARRANGEMENTS as MAX_ARRANGEMENTS
+from parksim.streams import OCCUPANCY_STREAM, stream
 
 
 def free_spot_count(lot: Lot, spec: OccupancySpec) -> int:

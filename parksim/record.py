@@ -13,7 +13,7 @@ from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
-from parksim import __version__
+from parksim.version import __version__
 
 OUTCOMES = ("parked", "no_spot", "timeout", "error")
 

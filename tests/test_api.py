@@ -21,7 +21,7 @@ def test_import_parksim_does_not_import_the_machinery():
     heavy = "('parksim.', 'pandas', 'numpy')"
     code = f"import sys, parksim; print(sorted(m for m in sys.modules if m.startswith({heavy})))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    assert out.stdout.strip() == "['parksim.version']"  # the version string alone
 
 
 def test_run_returns_the_episode_record(paper_iva):

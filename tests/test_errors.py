@@ -84,9 +84,9 @@ SCENARIO_CASES = {
     "huge_lot": ("[layout]\nrows = 100000\ncolumns = 8\n", ["layout.rows", "<= 100", "got 100000"]),
     "negative_gap": (
         LOT + "row_gap = -1.0\n",
-        ["layout.row_gap: expected a number > 0", "got -1.0"],
+        ["layout.row_gap: expected a number >= 0.01", "got -1.0"],
     ),
-    "zero_gap": (LOT + "col_gap = 0\n", ["layout.col_gap: expected a number > 0", "got 0"]),
+    "zero_gap": (LOT + "col_gap = 0\n", ["layout.col_gap: expected a number >= 0.01", "got 0"]),
     "nan_gap": (LOT + "row_gap = nan\n", ["layout.row_gap: expected a finite number", "got nan"]),
     "inf_gap": (LOT + "col_gap = inf\n", ["layout.col_gap: expected a finite number", "got inf"]),
     "capacity_three": (
@@ -201,7 +201,7 @@ SCENARIO_CASES = {
     ),
     "speed_zero": (
         LOT + "[episode]\nspeed_mps = 0\n",
-        ["episode.speed_mps: expected a number > 0", "got 0"],
+        ["episode.speed_mps: expected a number >= 0.1", "got 0"],
     ),
     "seeds_garbage": (
         LOT + "[sweep]\nseeds = 'a..b'\n",
@@ -214,6 +214,29 @@ SCENARIO_CASES = {
     "sweep_occupancy_out_of_range": (
         LOT + "[sweep]\noccupancy = [2.0]\n",
         ["sweep.occupancy: expected occupied fractions in [0, 1]", "got 2.0"],
+    ),
+    "seeds_too_many": (
+        LOT + "[sweep]\nseeds = '0..99999999999'\n",
+        ["sweep.seeds: expected at most 100,000 seeds", "('0..99999999999')"],
+    ),
+    "seed_too_large": (
+        LOT + "[sweep]\nseeds = '1,12345678901234567890123'\n",
+        ["sweep.seeds: expected seeds below 2**63", "got 12345678901234567890123"],
+    ),
+    "integer_of_5000_digits": (LOT + "[episode]\nmax_cycles = " + "9" * 5000 + "\n", ["TOML"]),
+    "nested_too_deeply": ("x = " + "[" * 2000 + "]" * 2000 + "\n" + LOT, ["TOML"]),
+    "point_far_from_the_lot": (
+        LOT + "[layout.points]\ncharger = [1e308, 0]\n",
+        ["layout.points.charger: expected a point near the lot"],
+    ),
+    "door_scale_underflows": (
+        "[layout]\nrows = 2\ncolumns = 5\ncol_gap = 1000\nrow_gap = 1000\ndoor = [10000, 0]\n"
+        "[traffic]\nspot_choice = 'door'\ndoor_scale_m = 1\n",
+        ["traffic.door_scale_m: expected a number >= ", "nearest spot"],
+    ),
+    "secure_on_a_lot_too_large": (
+        "[layout]\nrows = 100\ncolumns = 1000\n[planner]\nstrategy = 'secure'\n",
+        ["planner.strategy: expected a lot the exact secure strategy searches in bounded time"],
     ),
 }
 
@@ -515,3 +538,54 @@ def test_subprocess_bad_state_on_stdin():
     assert result.stderr == (
         "parksim: error: <stdin>: counter: expected a whole number >= 0, got -2\n"
     )
+
+
+def test_run_exits_1_when_the_episode_ends_as_an_error(monkeypatch, capsys):
+    """An episode that fails while running is not a success: exit 1 and the error on stderr."""
+    from dataclasses import replace
+
+    import parksim.episode
+
+    real = parksim.episode.run_episode
+
+    def failing(*args, **kwargs):
+        return replace(real(*args, **kwargs), outcome="error", error="SUMO stopped answering")
+
+    monkeypatch.setattr(parksim.episode, "run_episode", failing)
+    assert main(["run", PAPER_IVA]) == 1
+    captured = capsys.readouterr()
+    assert "outcome    error" in captured.out
+    assert captured.err == "parksim: episode failed: SUMO stopped answering\n"
+
+
+@pytest.mark.parametrize(
+    ("argv", "expected"),
+    [
+        (
+            ["--solver", "enumerate", "--strategies", "guarded,meek"],
+            "--solver: 'enumerate' cannot run this lot: A_p has",
+        ),
+        (["--strategies", "secure"], ": secure: expected a lot the exact secure strategy"),
+    ],
+)
+def test_a_sweep_nothing_can_run_is_refused_before_it_starts(tmp_path, capsys, argv, expected):
+    scenario = tmp_path / "big.toml"
+    rows = "100" if "secure" in argv else "5"
+    scenario.write_text(f"[layout]\nrows = {rows}\ncolumns = 1000\n")
+    out = tmp_path / "out.csv"
+    message = bad_input(capsys, ["sweep", str(scenario), "--seeds", "2", "--out", str(out)] + argv)
+    assert expected in message
+    assert not out.exists()
+
+
+def test_an_ego_too_fast_to_stop_in_sumo_is_refused_before_it_runs(tmp_path, capsys):
+    """At 10 m/s the ego needs 11 m to stop: more than the lot's 5 m segments (SUMO backend)."""
+    scenario = tmp_path / "fast.toml"
+    scenario.write_text(LOT + "col_gap = 5.0\n[episode]\nspeed_mps = 10\n")
+    message = bad_input(capsys, ["run", str(scenario), "--backend", "sumo"])
+    assert "episode.speed_mps: expected at most 6.71 on the SUMO backend" in message
+    out = tmp_path / "out.csv"
+    message = bad_input(
+        capsys, ["sweep", str(scenario), "--backend", "sumo", "--seeds", "1", "--out", str(out)]
+    )
+    assert "episode.speed_mps: expected at most 6.71" in message and not out.exists()

@@ -347,7 +347,7 @@ def test_enumerate_on_a_lot_too_big_is_refused_before_starting(tmp_path, capsys)
     assert main(["run", str(path), "--solver", "enumerate"]) == EXIT_BAD_INPUT  # as run does
     capsys.readouterr()
     message = bad_input(capsys, ["sweep", str(path), "--solver", "enumerate", "--out", str(out)])
-    assert message.startswith("--solver enumerate cannot run this sweep: ")
+    assert message.startswith("--solver: 'enumerate' cannot run this lot: ")
     assert not out.exists()
 
 

@@ -20,7 +20,7 @@ from typing import Any, NamedTuple
 from parksim.episode import BACKENDS
 from parksim.errors import InputError
 from parksim.planners import SOLVERS, UnknownStrategy, check_solver, row_solver, strategy
-from parksim.scenario import Scenario, load_scenario, parse_seeds
+from parksim.scenario import Scenario, check_work, load_scenario, parse_seeds
 
 
 class PlanError(InputError):
@@ -137,6 +137,28 @@ def realised_occupancy(scenario: Scenario) -> float:
     return occupancy_key(1.0 - free_spot_count(lot, scenario.occupancy) / lot.n_spots)
 
 
+SUMO_DECEL = 4.5  # m/s^2: the deceleration of SUMO's DEFAULT_VEHTYPE, which the ego copies
+
+
+def check_sumo_speed(scenario: Scenario) -> None:
+    """Refuse an ego speed at which SUMO cannot stop the car within one aisle segment.
+
+    A faster ego is told about a free spot too late to brake for it and drives past every one
+    (the episode would end ``no_spot`` with spots free): v^2 / (2 decel) must fit in a segment.
+    """
+    from parksim.sumo.netgen import NetMap
+
+    segment = NetMap(scenario.lot()).segment_length
+    fastest = math.sqrt(2 * SUMO_DECEL * segment)
+    speed = scenario.episode.speed_mps
+    if speed > fastest:
+        raise PlanError(
+            f"{scenario.source}: episode.speed_mps: expected at most {fastest:.3g} on the SUMO"
+            f" backend for this lot (the ego must be able to stop within one {segment:g} m aisle"
+            f" segment), got {speed:g}"
+        )
+
+
 SUMO_MODULES = ("libsumo", "sumolib")
 
 
@@ -178,11 +200,14 @@ def plan_sweep(
             f"--backend sumo: SUMO is not installed here (no {', '.join(missing_sumo())} module);"
             " install libsumo and sumolib, or use --backend graph"
         )
+    if backend == "sumo":
+        check_sumo_speed(scenario)
     for name in strategies:
         try:
             strategy(name, backend, "--strategies")
         except UnknownStrategy as err:
             raise PlanError(str(err)) from None
+        check_work(scenario, name, solver, f"{scenario.source}: {name}")
     try:
         seed_list = _unique(parse_seeds(seeds if seeds is not None else spec.seeds))
     except ValueError as err:

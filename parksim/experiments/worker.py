@@ -17,13 +17,13 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from parksim import __version__
 from parksim.experiments.deadline import wall_clock_limit
 from parksim.experiments.plan import EpisodeTask, key_solver, occupancy_key
 from parksim.occupancy import free_spot_count
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario, parse_scenario
 from parksim.sumo import sumo_version
+from parksim.version import __version__
 
 EpisodeFn = Callable[..., EpisodeResult]
 

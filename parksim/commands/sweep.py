@@ -13,7 +13,7 @@ def _plan(args: argparse.Namespace):
     from dataclasses import replace
 
     from parksim.api import check_sumo_options, plan, sweep_sumo_outputs
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.plan import PlanError
 
     try:
@@ -38,7 +38,7 @@ def _plan(args: argparse.Namespace):
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from parksim.api import execute
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.outputs import check_sweep_outputs
     from parksim.experiments.preflight import EXIT_FAILED, check_sweep_args
@@ -113,7 +113,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.experiments.outputs import check_plot_outputs
     from parksim.experiments.plots import plot_results
     from parksim.experiments.store import ResultsError, read_results

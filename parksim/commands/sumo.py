@@ -16,7 +16,7 @@ def cmd_build_nets(args: argparse.Namespace) -> int:
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from parksim.cli import BadInput
+    from parksim.errors import BadInput
     from parksim.planners import strategy
     from parksim.safety import MAX_SEED
     from parksim.scenario import load_scenario

@@ -1,0 +1,1 @@
+"""The subcommands beyond run/decide/keys, one module each; ``parksim.cli`` assembles them."""
