@@ -23,11 +23,17 @@ OCCUPANCY_STREAM = 1
 PLANNER_STREAM = 2
 TRAFFIC_STREAM = 3
 MAX_ARRANGEMENTS = 100_000  # exhaustive mode refuses lots with more arrangements than this
+ARRIVALS, STAYS, SPOTS = 0, 1, 2  # the background traffic's own streams
 
 
 def stream(seed: int, which: int) -> np.random.Generator:
     """An independent generator for one purpose of one episode."""
     return np.random.default_rng([int(seed), which])
+
+
+def traffic_stream(seed: int, which: int) -> np.random.Generator:
+    """One of the background traffic's independent generators (arrivals, stays, spot choices)."""
+    return np.random.default_rng([int(seed), TRAFFIC_STREAM, which])
 
 
 def free_spot_count(lot: Lot, spec: OccupancySpec) -> int:

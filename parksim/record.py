@@ -37,11 +37,22 @@ class EpisodeResult:
     strategy: str = column("", lambda f: f.strategy)
     solver: str = column("", lambda f: f.solver, "the solver, for strategies that take one")
     seed: int = column(0, lambda f: f.seed)
+    mix: str = column("", lambda f: f.mix, "the strategy mix of a population ('' for one ego)")
+    vehicle: str = column("", lambda f: f.log.vehicle, "the searching vehicle's id")
+    arrival_s: float = column(
+        0.0, lambda f: f.log.arrival_s, "when it reached the gate, from the population's start"
+    )
     occupancy: float = column(math.nan, lambda f: f.occupancy, "occupied fraction at entry")
     n_spots: int = column(0, lambda f: f.lot.n_spots)
     free_at_entry: int = column(0, lambda f: f.log.free_at_entry)
     outcome: str = column("", lambda f: f.log.outcome, " / ".join(OUTCOMES))
+    queued_s: float = column(
+        0.0, lambda f: f.log.queued_s, "seconds waited at the gate before entering the lot"
+    )
     parked_node: str = column("", lambda f: f.parked or "")
+    parked_spot: str = column(
+        "", lambda f: (f.log.parked_spot or "") if f.parked else "", "the spot it took"
+    )
     cost: float = column(math.nan, lambda f: f.cost)
     cost_running: float = column(math.nan, lambda f: f.cost_running)
     cost_terminal: float = column(math.nan, lambda f: f.cost_terminal)

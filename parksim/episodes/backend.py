@@ -10,8 +10,8 @@ this layer never imports a backend that lives above it (SUMO).
 from __future__ import annotations
 
 import importlib
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
@@ -33,11 +33,15 @@ class EpisodeError(RuntimeError):
 
 @dataclass(frozen=True)
 class Searcher:
-    """One searching vehicle of an episode: its id, its strategy, its own planner stream."""
+    """One searching vehicle of an episode: its id, its strategy, its own planner stream, when
+    it arrives at the gate (``None``: when the episode begins) and how long it stays parked
+    (``None``: for the rest of the episode)."""
 
     vehicle: str
     strategy: str
     index: int = 0
+    arrival_s: float | None = None
+    stay_s: float | None = None
 
     def rng(self, seed: int) -> np.random.Generator:
         """The first searcher draws from the episode's planner stream, the k-th from its own."""
@@ -96,6 +100,7 @@ class EpisodeRun:
     solver: str
     logs: list[SearchLog]
     sumo_version: str = ""
+    timeline: list[dict] = field(default_factory=list)  # the lot's time series (populations)
 
 
 class Backend(Protocol):
@@ -114,25 +119,34 @@ class Backend(Protocol):
 
 
 def drive(
-    world: World, agents: Sequence[Agent], catch: tuple[type[BaseException], ...] = ()
+    world: World,
+    agents: Sequence[Agent],
+    catch: tuple[type[BaseException], ...] = (),
+    observe: Callable[[float], None] | None = None,
 ) -> None:
     """Call every searching agent, step the world, until every search is over.
 
     An exception of a ``catch`` type raised by an agent ends that agent's search as an error
-    (the others go on); the world's own failures propagate to the backend.
+    (the others go on); the world's own failures propagate to the backend. ``observe(now)`` is
+    called after the agents at every step (the timeline).
     """
     now = world.now()
+    active = list(agents)
     while True:
-        searching = False
-        for agent in agents:
+        still = []
+        for agent in active:
             if agent.log.done:
                 continue
             try:
                 agent.act(now)
             except catch as err:
                 agent.log.fail(err)
-            searching |= not agent.log.done
-        if not searching:
+            if not agent.log.done:
+                still.append(agent)
+        active = still
+        if observe is not None:
+            observe(now)
+        if not active:
             return
         now = world.step()
 

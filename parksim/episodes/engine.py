@@ -8,9 +8,12 @@ recorder. A single-ego episode is the case of one searcher.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
+from parksim.crowd.arrivals import draw_arrivals
+from parksim.crowd.settings import SearcherSettings
+from parksim.episodes.backend import Searcher, searchers
 from parksim.episodes.backend import backend as backend_named
-from parksim.episodes.backend import searchers
 from parksim.episodes.recorder import EpisodeFacts, record
 from parksim.planners import strategy as strategy_spec
 from parksim.record import EpisodeResult
@@ -55,3 +58,44 @@ def run_graph_episode(
 ) -> EpisodeResult:
     """One episode on the planner's graph; ``on_decision(knowledge, decision)`` sees each."""
     return run_episode(scenario, strategy, seed, "graph", solver, on_decision=on_decision)
+
+
+@dataclass(frozen=True)
+class PopulationResult:
+    """One episode of a population: a record per searching vehicle, the lot's timeline."""
+
+    records: list[EpisodeResult]
+    timeline: list[dict]
+
+
+def population_searchers(
+    population: SearcherSettings, scenario: Scenario, seed: int
+) -> tuple[Searcher, ...]:
+    """The searching vehicles a population brings: ids ``v1, v2, ...``, arrival times (from
+    the population's start), strategies and stays drawn from the seed."""
+    return tuple(
+        Searcher(a.vehicle, a.strategy, a.index, a.arrival_s, a.stay_s)
+        for a in draw_arrivals(population, scenario.traffic, seed)
+    )
+
+
+def run_population(
+    scenario: Scenario,
+    population: SearcherSettings,
+    seed: int = 0,
+    backend: str = "graph",
+    solver: str | None = None,
+    **options,
+) -> PopulationResult:
+    """One episode of a population of searching vehicles beside the background traffic."""
+    impl = backend_named(backend)
+    for name in population.strategies:
+        strategy_spec(name, backend)
+    cars = population_searchers(population, scenario, seed)
+    ran = impl.run(scenario, cars, seed, solver, population=True, **options)
+    mix = population.label
+    records = [
+        record(EpisodeFacts(ran.scenario, backend, seed, ran.solver, log, ran.sumo_version, mix))
+        for log in ran.logs
+    ]
+    return PopulationResult(records, ran.timeline)

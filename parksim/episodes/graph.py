@@ -1,16 +1,32 @@
-"""The graph backend: the planner's own graph with a static occupancy, cycle by cycle.
+"""The graph backend: the planner's own graph, its searching vehicles on one shared clock.
 
-Each step every searching vehicle senses its node, reads the counter, decides, then parks or
-moves one edge; its clock is the distance it drove at the scenario's speed. A spot a vehicle
-parks in is taken for the others (the counter and the node's free spots drop).
+The kinematic model: a car drives each edge at the scenario's speed (``speed_mps``), so it
+reaches the next node ``edge_length / speed`` seconds after it left the last one; it decides
+on reaching a node, and parking takes no time. Cars do not see one another on the road (no car
+following, no queueing in an aisle): the only interaction is the spots, one car each. The world
+is event-driven: it jumps from one instant at which something happens (a car reaches a node or
+the gate, a car leaves its spot, a background car arrives) to the next, and at each instant
+the cars act in the order they arrived. A spot a car parks in is taken for the others (the
+counter and the node's free spots drop) until it leaves.
+
+Without a population (the single-ego episode) the lot is static: no background traffic, and a
+lap complete without parking ends the search (nothing will free up). With a population, the
+background traffic of :mod:`parksim.episodes.graph_traffic` runs beside the searchers, each
+searcher leaves after its stay, and a searcher that drove every aisle starts a new lap as in
+SUMO (giving up ``patience_s`` after the first).
 """
 
 from __future__ import annotations
 
+import heapq
+import itertools
+import math
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 import numpy as np
 
+from parksim.crowd.timeline import Timeline, lot_state
 from parksim.episodes.backend import (
     EpisodeError,
     EpisodeRun,
@@ -20,47 +36,93 @@ from parksim.episodes.backend import (
     limits_of,
 )
 from parksim.episodes.decide import timed_decide
+from parksim.episodes.graph_traffic import GraphTraffic
 from parksim.episodes.search import SearchLog
 from parksim.knowledge import Knowledge
-from parksim.occupancy import draw_free_spots, free_per_node
-from parksim.planners import Decision, PlanContext, Planner, make_planner
+from parksim.lot import Lot
+from parksim.occupancy import draw_free_spots
+from parksim.planners import Decision, PlanContext, Planner, make_planner, observe_truth, strategy
 from parksim.scenario import Scenario
 
 DecisionHook = Callable[[Knowledge, Decision], None]
 
 
 class GraphWorld:
-    """A static lot: the free spots per node, less those the searchers park in."""
+    """The lot's spots, one car each, and a clock that jumps to the next thing due."""
 
-    def __init__(self, free_at: dict[str, int], counter: int) -> None:
-        self.free_at = free_at
-        self._counter = counter
-        self._ticks = 0
+    def __init__(self, lot: Lot, free_spots: frozenset[str], dynamic: bool = False) -> None:
+        self.lot = lot
+        self.dynamic = dynamic  # the lot changes (a population): laps go on, cars leave
+        self.free_at: dict[str, list[str]] = {}
+        for spot in lot.spots:
+            if spot.id in free_spots:
+                self.free_at.setdefault(spot.node, []).append(spot.id)
+        self._spot_node = {s.id: s.node for s in lot.spots}
+        self._counter = len(free_spots)
+        self._now = 0.0
+        self._due: list[tuple[float, int, Callable[[], None] | None]] = []
+        self._seq = itertools.count()
+        self.traffic: GraphTraffic | None = None
 
+    # --- the clock ----------------------------------------------------------------------
     def now(self) -> float:
-        return float(self._ticks)
+        return self._now
+
+    def wake(self, t: float, then: Callable[[], None] | None = None) -> None:
+        """Something is due at ``t``: ``then`` runs when the clock gets there, before the cars
+        act (a car senses the node it reached, a car leaves its spot, a background arrival)."""
+        heapq.heappush(self._due, (t, next(self._seq), then))
 
     def step(self) -> float:
-        self._ticks += 1
-        return float(self._ticks)
+        """Jump to the next instant at which something is due; run the lot's events there."""
+        if not self._due:
+            raise EpisodeError("cars are searching but nothing is due (a stalled world)")
+        self._now = max(self._now, self._due[0][0])
+        while self._due and self._due[0][0] <= self._now:
+            _, _, then = heapq.heappop(self._due)
+            if then is not None:
+                then()
+        return self._now
 
+    # --- the spots ----------------------------------------------------------------------
     def counter(self) -> int:
         return self._counter
 
     def free_here(self, node: str) -> int:
-        return self.free_at.get(node, 0)
+        return len(self.free_at.get(node, ()))
 
     def free_nodes(self) -> frozenset[str]:
-        return frozenset(n for n, k in self.free_at.items() if k > 0)
+        return frozenset(n for n, spots in self.free_at.items() if spots)
 
-    def take(self, node: str) -> None:
-        """A searcher parks at ``node``."""
-        self.free_at[node] -= 1
+    def spot_free(self, spot: str) -> bool:
+        return spot in self.free_at.get(self._spot_node[spot], ())
+
+    def take(self, node: str) -> str:
+        """A car parks at ``node``: the first of its free spots (in spot order)."""
+        spot = self.free_at[node].pop(0)
         self._counter -= 1
+        return spot
+
+    def take_spot(self, spot: str) -> None:
+        self.free_at[self._spot_node[spot]].remove(spot)
+        self._counter -= 1
+
+    def release(self, spot: str) -> None:
+        """The car in ``spot`` leaves."""
+        spots = self.free_at.setdefault(self._spot_node[spot], [])
+        spots.append(spot)
+        spots.sort()
+        self._counter += 1
+
+    def occupied(self) -> int:
+        return self.lot.n_spots - self._counter
+
+    def turned_away(self) -> int:
+        return self.traffic.turned_away if self.traffic is not None else 0
 
 
 class GraphAgent:
-    """A planner-driven vehicle on the graph: one decision per step."""
+    """A planner-driven vehicle on the graph: it decides at each node it reaches."""
 
     def __init__(
         self,
@@ -68,40 +130,104 @@ class GraphAgent:
         ctx: PlanContext,
         scenario: Scenario,
         searcher: Searcher,
-        planner: Planner,
         rng: np.random.Generator,
         on_decision: DecisionHook | None = None,
     ) -> None:
-        self.world, self.ctx, self.planner, self.rng = world, ctx, planner, rng
+        self.world, self.ctx, self.rng = world, ctx, rng
         self.on_decision = on_decision
         self.vehicle = searcher.vehicle
+        self.strategy = searcher.strategy
+        self.stay_s = searcher.stay_s
         self.lot = ctx.lot
         self.speed = scenario.episode.speed_mps
         self.patience = scenario.episode.patience_s
         self.log = SearchLog(searcher.vehicle, searcher.strategy, limits_of(scenario))
-        counter = world.counter()
-        self.log.free_at_entry = counter
-        self.log.free_nodes_at_entry = world.free_nodes()
-        self.knowledge = Knowledge.at_entrance(counter)
+        self.arrival_s = world.now() if searcher.arrival_s is None else searcher.arrival_s
+        self.phase = "pending"
+        self.due = self.arrival_s
+        self.start_s = self.arrival_s
+        self.gate_deadline = math.inf
+        self.driven = 0.0  # metres from the entrance
         self.arrived = True  # the entrance: the first node where it decides
-        self.driven = 0.0  # metres from the entrance, for the time stamps of what it senses
+        self.heading_to: str | None = None  # the node it is driving to
+        world.wake(self.arrival_s)
 
     def _drive_m(self) -> float:
         path = self.log.path
         return sum(self.lot.edge_length(a, b) for a, b in zip(path, path[1:], strict=False))
 
+    def _elapsed(self) -> float:
+        """Seconds since the gate: the distance driven at the constant speed."""
+        return self.driven / self.speed
+
     def act(self, now: float) -> None:
-        log, knowledge = self.log, self.knowledge
-        if log.free_at_entry == 0:  # nothing will change on a static lot: wait out the patience
-            log.finish("no_spot", self.patience, self._drive_m())
+        if self.phase == "pending":
+            if now < self.arrival_s:
+                return
+            self.log.arrival_s = now
+            self.phase = "queued"
+            self.gate_deadline = now + self.patience
+            if self.world.dynamic:
+                self.world.wake(self.gate_deadline)
+        if self.phase == "queued":
+            self._at_gate(now)
             return
-        if self.arrived:  # a decision is due at a node just entered: a new cycle
+        if now < self.due:
+            return
+        self._search(now)
+
+    def _at_gate(self, now: float) -> None:
+        """Enter when the lot shows a free spot; give up when the patience runs out (at once
+        on a static lot, where nothing will free up)."""
+        log, world = self.log, self.world
+        if world.counter() <= 0:
+            if not world.dynamic or now >= self.gate_deadline:
+                log.finish("no_spot", self.patience, 0.0)
+                self.phase = "turned_away"
+            return
+        counter = world.counter()
+        log.free_at_entry = counter
+        log.free_nodes_at_entry = world.free_nodes()
+        self.planner: Planner = make_planner(
+            self.strategy, self.ctx, free_nodes=set(log.free_nodes_at_entry)
+        )
+        self.sees_truth = strategy(self.strategy).needs_truth
+        self.knowledge = Knowledge.at_entrance(counter)
+        self.start_s = self.due = now
+        log.queued_s = now - log.arrival_s
+        self.phase = "searching"
+        self._search(now)
+
+    def _finish(self, outcome: str, search_time_s: float) -> None:
+        self.log.finish(outcome, search_time_s, self._drive_m())
+        self.phase = "done"
+
+    def _sense(self) -> None:
+        """It reached the node it drove to: it senses the node's spots and reads the counter
+        (before any car acts at this instant, so cars arriving together see the same)."""
+        node, self.heading_to = self.heading_to, None
+        assert node is not None
+        world = self.world
+        self.knowledge = self.knowledge.arrive(
+            node, world.free_here(node), world.counter(), self._elapsed()
+        )
+        self.arrived = True
+
+    def _search(self, now: float) -> None:
+        log, world = self.log, self.world
+        knowledge = self.knowledge
+        if self.arrived:  # a decision is due at a node just reached: a new cycle
             if log.cycles >= log.limits.max_cycles:
-                drive_m = self._drive_m()
-                log.finish("timeout", drive_m / self.speed, drive_m)
+                self._finish("timeout", self._elapsed())
                 return
             log.cycles += 1
             self.arrived = False
+        if log.out_of_patience(now):
+            self._finish("no_spot", self._elapsed())
+            return
+        if log.out_of_time(self._elapsed()):
+            self._finish("timeout", self._elapsed())
+            return
         decision = timed_decide(self.planner, knowledge, self.rng, log.times)
         if self.on_decision is not None:
             self.on_decision(knowledge, decision)
@@ -111,21 +237,32 @@ class GraphAgent:
                 raise EpisodeError(
                     f"{log.strategy} parked at {knowledge.here}, which has no free spot"
                 )
-            if self.world.free_here(knowledge.here) <= 0:  # another searcher parked there
+            if world.free_here(knowledge.here) <= 0:  # another car parked there first
                 log.replans += 1
-                self.knowledge = knowledge.sense_again(0, self.driven / self.speed).with_counter(
-                    self.world.counter()
+                self.knowledge = knowledge.sense_again(0, self._elapsed()).with_counter(
+                    world.counter()
                 )
+                if self.sees_truth:
+                    observe_truth(self.planner, world.free_nodes())
+                world.wake(now)  # decide again at once
                 return
-            self.world.take(knowledge.here)
-            log.parked_node = knowledge.here
+            spot = world.take(knowledge.here)
+            log.parked_node, log.parked_spot = knowledge.here, spot
             log.walk_m = self.lot.distance_to(knowledge.here, self.ctx.costs.target_point)
-            drive_m = self._drive_m()
-            log.finish("parked", drive_m / self.speed, drive_m)
+            self._finish("parked", self._elapsed())
+            self.phase = "parked"
+            if self.stay_s is not None:
+                world.wake(now + self.stay_s, lambda: world.release(spot))
             return
-        if decision.next is None:  # every aisle driven: a static lot has nothing left to find
-            drive_m = self._drive_m()
-            log.finish("no_spot", drive_m / self.speed + self.patience, drive_m)
+        if decision.next is None:  # every aisle driven without parking
+            if not world.dynamic:  # a static lot has nothing left to find
+                self._finish("no_spot", self._elapsed() + self.patience)
+                return
+            log.lap_complete(now)
+            self.knowledge = knowledge.new_lap().with_counter(world.counter())
+            if self.sees_truth:
+                observe_truth(self.planner, world.free_nodes())
+            world.wake(now)
             return
         if decision.next not in self.lot.next_nodes(knowledge.prev, knowledge.here):
             raise EpisodeError(
@@ -134,13 +271,9 @@ class GraphAgent:
             )
         self.driven += self.lot.edge_length(knowledge.here, decision.next)
         log.path.append(decision.next)
-        self.arrived = True
-        self.knowledge = knowledge.arrive(
-            decision.next,
-            self.world.free_here(decision.next),
-            self.world.counter(),
-            self.driven / self.speed,
-        )
+        self.heading_to = decision.next
+        self.due = self.start_s + self._elapsed()
+        world.wake(self.due, self._sense)
 
 
 class GraphBackend:
@@ -153,22 +286,54 @@ class GraphBackend:
         seed: int,
         solver: str | None,
         on_decision: DecisionHook | None = None,
+        population: bool = False,
         **options,
     ) -> EpisodeRun:
-        """``on_decision(knowledge, decision)`` is called after every decision (``--trace``)."""
+        """``on_decision(knowledge, decision)`` is called after every decision (``--trace``).
+
+        ``population=True``: the searchers arrive at their times (seconds after the warm-up),
+        background traffic runs, and the lot's timeline is sampled.
+        """
         ctx = scenario.context(solver)
-        free_spots = draw_free_spots(ctx.lot, scenario.occupancy, seed)
-        free_at = free_per_node(ctx.lot, free_spots)
-        world = GraphWorld(free_at, len(free_spots))
+        lot = ctx.lot
+        free_spots = draw_free_spots(lot, scenario.occupancy, seed)
+        world = GraphWorld(lot, free_spots, dynamic=population)
+        origin = scenario.traffic.warmup_s if population else 0.0
+        timeline = Timeline(lot.n_spots, start_s=origin)
+        if population:
+            target = ctx.costs.target_point
+            ids = [s.id for s in lot.spots]
+            world.traffic = GraphTraffic(
+                scenario.traffic,
+                seed,
+                ids,
+                [lot.distance_to(s.node, target) for s in lot.spots],
+                world.spot_free,
+                world.take_spot,
+                world.release,
+                world.wake,
+            )
+            world.traffic.start(0.0, [s for s in ids if s not in free_spots])
         agents = []
         for searcher in searchers:
-            planner = make_planner(searcher.strategy, ctx, free_nodes=set(world.free_at))
-            agent = GraphAgent(
-                world, ctx, scenario, searcher, planner, searcher.rng(seed), on_decision
+            if population and searcher.arrival_s is not None:
+                searcher = replace(searcher, arrival_s=origin + searcher.arrival_s)
+            agents.append(
+                GraphAgent(world, ctx, scenario, searcher, searcher.rng(seed), on_decision)
             )
-            agents.append(agent)
-        drive(world, agents)
-        return EpisodeRun(scenario, ctx.settings.solver, [a.log for a in agents])
+
+        def observe(now: float) -> None:
+            timeline.observe(
+                now,
+                lambda: lot_state(world.occupied(), world.turned_away(), [a.phase for a in agents]),
+            )
+
+        drive(world, agents, observe=observe if population else None)
+        for agent in agents:
+            agent.log.arrival_s -= origin
+        return EpisodeRun(
+            scenario, ctx.settings.solver, [a.log for a in agents], timeline=timeline.rows
+        )
 
 
 BACKEND = GraphBackend()

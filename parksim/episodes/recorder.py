@@ -39,8 +39,10 @@ class EpisodeFacts:
         settings_solver: str,  # the solver in effect
         log: SearchLog,
         sumo_version: str = "",
+        mix: str = "",
     ) -> None:
         self.scenario, self.backend, self.seed, self.log = scenario, backend, seed, log
+        self.mix = mix
         self.sumo_version = sumo_version
         self.strategy = log.strategy
         self.solver = row_solver(log.strategy, settings_solver)

@@ -37,6 +37,8 @@ class SearchLog:
     parked_node: str | None = None
     parked_spot: str | None = None
     free_at_entry: int = 0
+    arrival_s: float = math.nan  # when it reached the gate (simulated seconds)
+    queued_s: float = 0.0  # how long it waited at the gate before it could enter
     free_nodes_at_entry: frozenset[str] = frozenset()
     drive_m: float = 0.0
     search_time_s: float = 0.0

@@ -64,7 +64,11 @@ class SumoAgent:
         self.on_booked = on_booked  # called when a stop is booked
         self.target: str | None = None  # the spot booked
         self.target_area: str | None = None
-        self._act = self._at_gate
+        # a population's searcher arrives at its time and leaves after its stay
+        self.arrival_s = searcher.arrival_s
+        self.park_duration = PARK_DURATION_S if searcher.stay_s is None else searcher.stay_s
+        self.phase = "pending"  # pending, queued, searching, parked, turned_away, done
+        self._act = self._at_gate if self.arrival_s is None else self._pending
         self._gate_since: float | None = None
         self._inserted_at = 0.0
         self.start_time = 0.0
@@ -78,6 +82,8 @@ class SumoAgent:
         self._act(now)
         if searching and self.gate is None and (not self.log.done or self.log.outcome == "parked"):
             self._emitted()  # (a search that ended otherwise may have no vehicle left to read)
+        if self.log.done and self.phase in ("queued", "searching"):
+            self.phase = "done"
 
     def _emitted(self) -> None:
         """Add what the vehicle emitted in the last step (SUMO reports mg/s of the step), from
@@ -88,15 +94,25 @@ class SumoAgent:
         self.log.fuel_g += veh.getFuelConsumption(vid) * dt / 1000.0
 
     # --- the states every agent shares ---------------------------------------------------
+    def _pending(self, now: float) -> None:
+        """Not yet arrived: it reaches the gate at its arrival time."""
+        assert self.arrival_s is not None
+        if now + 1e-9 >= self.world.origin + self.arrival_s:
+            self._act = self._at_gate
+            self._at_gate(now)
+
     def _at_gate(self, now: float) -> None:
         """Hold the vehicle at the gate while the lot shows full; give up when the patience
         runs out (at once in a frozen lot)."""
         if self._gate_since is None:
             self._gate_since = now
+            self.log.arrival_s = now - self.world.origin
+            self.phase = "queued"
         if self.world.counter() <= 0:
             patience = self.episode.patience_s
             if self.world.frozen or now - self._gate_since >= patience:
                 self.log.finish("no_spot", patience, 0.0)
+                self.phase = "turned_away"
             return
         self.before_insert()
         self.world.add_searcher(self.vehicle, self.episode.speed_mps)
@@ -105,11 +121,18 @@ class SumoAgent:
         self._inserting(self._inserted_at, fresh=True)
 
     def _inserting(self, now: float, fresh: bool = False) -> None:
-        if not fresh and now - self._inserted_at > SETTLE_LIMIT_S:
+        if self.arrival_s is not None and now - self._inserted_at > self.episode.patience_s:
+            # one of a population, queued behind a blocked entrance: it gives up and drives on
+            self.api.vehicle.remove(self.vehicle)
+            self.log.finish("no_spot", now - self._gate_since, 0.0)  # type: ignore[operator]
+            self.phase = "turned_away"
+            return
+        if not fresh and now - self._inserted_at > SETTLE_LIMIT_S and self.arrival_s is None:
             raise RuntimeError(f"{self.vehicle} could not be inserted at the entrance")
-        if self.vehicle not in self.api.vehicle.getIDList():
+        if not self.world.on_net(self.vehicle):
             return
         self._act = self.search
+        self.phase = "searching"
         self.begin()
 
     def before_insert(self) -> None:
@@ -127,6 +150,8 @@ class SumoAgent:
     def enter(self) -> None:
         """What the search starts from: the clock, the odometer at the gate, the lot seen."""
         self.start_time = self.world.now()
+        if self._gate_since is not None:
+            self.log.queued_s = self.start_time - self._gate_since
         self.odo0 = self._gate_odometer()
         self.gate = self.odo0
         self.log.free_at_entry = self.world.counter()
@@ -163,8 +188,11 @@ class SumoAgent:
         self.log.parked_spot = spot
         self.log.parked_node = self.netmap.spot(spot).node
         self.log.finish("parked", self.world.now() - self.start_time, self.driven())
+        self.phase = "parked"
         x, y = veh.getPosition(vid)
         self.log.walk_m = math.dist((x, y), self.world.door_xy)
+        if self.park_duration < PARK_DURATION_S:  # it leaves by the gate after its stay
+            veh.changeTarget(vid, EXIT_EDGES[-1])
 
     def finish_timeout(self, elapsed: float) -> None:
         self.log.finish("timeout", elapsed, self.driven())
@@ -262,7 +290,7 @@ class PlannerAgent(SumoAgent):
 
     def search(self, now: float) -> None:
         log, veh, vid = self.log, self.api.vehicle, self.vehicle
-        if vid not in veh.getIDList():
+        if not self.world.on_net(vid):
             raise RuntimeError(f"{vid} left the network on {self.last_edge}")
         self.through_gate(now)
         if self.target is not None:
@@ -311,7 +339,7 @@ class PlannerAgent(SumoAgent):
                 continue
             area = f"{spot}.{heading}"
             try:
-                self.api.vehicle.setParkingAreaStop(self.vehicle, area, duration=PARK_DURATION_S)
+                self.api.vehicle.setParkingAreaStop(self.vehicle, area, duration=self.park_duration)
             except self.world.errors:
                 continue
             self.target, self.target_area = spot, area
@@ -353,7 +381,7 @@ class RerouteAgent(SumoAgent):
     def begin(self) -> None:
         veh, vid = self.api.vehicle, self.vehicle
         veh.setRoute(vid, list(self._first_route))
-        veh.setParkingAreaStop(vid, self._first_area, duration=PARK_DURATION_S)
+        veh.setParkingAreaStop(vid, self._first_area, duration=self.park_duration)
         self.target_area = self._first_area
         self.enter()
         self.odometer = veh.getDistance(vid)
@@ -370,7 +398,7 @@ class RerouteAgent(SumoAgent):
         log, veh, vid = self.log, self.api.vehicle, self.vehicle
         patience = self.episode.patience_s
         elapsed = now - self.start_time
-        if vid not in veh.getIDList():  # SUMO took it off the net
+        if not self.world.on_net(vid):  # SUMO took it off the net
             self.give_up(elapsed, patience)
             return
         self.odometer = veh.getDistance(vid)

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
 
+from parksim.crowd.timeline import Timeline, lot_state
 from parksim.episodes.backend import EpisodeRun, Searcher, drive
 from parksim.occupancy import draw_free_spots
 from parksim.planners import make_planner
@@ -38,6 +39,11 @@ REROUTE = "sumo-reroute"
 SEARCHER_TYPE = "ego"
 SEARCHER_ROUTE = "ego_start"
 DEFAULT_EMISSION_CLASS = "HBEFA4/PC_petrol_Euro-4"  # SUMO 1.28's default passenger car
+# With many cars on the lot's one-lane, two-way connectors, two cars that both wait for the
+# other inside a junction would stand there for ever (teleporting is off): after standing this
+# long a junction blocker is ignored, as SUMO allows (``--ignore-junction-blocker``).
+JUNCTION_BLOCKER_S = 10.0
+CROWD_OPTIONS = ("--ignore-junction-blocker", f"{JUNCTION_BLOCKER_S:g}")
 
 
 def door_xy(netmap: NetMap, point: tuple[float, float]) -> tuple[float, float]:
@@ -67,6 +73,9 @@ class SumoWorld:
         self.agents: list[SumoAgent] = []
         self.searcher_ids: frozenset[str] = frozenset()
         self._searcher_type = False
+        self.origin = 0.0  # when the searchers' clock starts (after the warm-up)
+        self._on_net: frozenset[str] | None = None  # the vehicles in the network, this step
+        self._counter: int | None = None  # the lot's counter, this step
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -81,7 +90,14 @@ class SumoWorld:
         self.traffic.before_step(self.now(), self.targets())
         self.api.simulationStep()
         self.traffic.after_step(self.searcher_ids)
+        self._on_net = self._counter = None  # read again, once, when first asked this step
         return self.api.simulation.getTime()
+
+    def on_net(self, vehicle: str) -> bool:
+        """Is ``vehicle`` in the network (inserted, not yet arrived)? One query per step."""
+        if self._on_net is None:
+            self._on_net = frozenset(self.api.vehicle.getIDList())
+        return vehicle in self._on_net
 
     def settle(self) -> None:
         """Step until the pre-filled cars are in their stalls, then warm up the traffic."""
@@ -102,8 +118,16 @@ class SumoWorld:
     def counter(self) -> int:
         """The lot's free-spot counter: the spots with a car in neither of their two areas
         (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
-        twin area does not count twice)."""
-        return sum(not self.traffic.spot_taken(s.id) for s in self.lot.spots)
+        twin area does not count twice). Read once per step: every car reads the same."""
+        if self._counter is None:
+            self._counter = sum(not self.traffic.spot_taken(s.id) for s in self.lot.spots)
+        return self._counter
+
+    def occupied(self) -> int:
+        return self.lot.n_spots - self.counter()
+
+    def turned_away(self) -> int:
+        return self.traffic.turned_away
 
     def free_spots_at(self, node: str) -> list[str]:
         return [
@@ -150,11 +174,14 @@ class SumoBackend:
         use_traci: bool = False,
         emission_class: str | None = None,
         sumo_output: SumoOutputs | None = None,
+        population: bool = False,
     ) -> EpisodeRun:
         """``traffic=False`` freezes the background whatever the scenario says.
 
         ``gui=True`` watches the run in sumo-gui (traci; needs a display), ``use_traci=True``
         runs headless SUMO through traci instead of libsumo (same results, slower).
+        ``population=True``: the searchers arrive at their times (seconds after the warm-up),
+        leave after their stays, and the lot's timeline is sampled.
         ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
         decision and booking (for tests and instrumentation); ``agent.world`` is the running
         simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default
@@ -172,10 +199,12 @@ class SumoBackend:
         free_spots = draw_free_spots(lot, scenario.occupancy, seed)
         taken = [s.id for s in lot.spots if s.id not in free_spots]
         rerouting = any(s.strategy == REROUTE for s in searchers)
-        extra: list[str] = []
+        extra: list[str] = list(CROWD_OPTIONS) if population else []
         if sumo_output is not None:
             sumo_output.folder.mkdir(parents=True, exist_ok=True)
-            extra = sumo_output.args(episode_label(scenario, [s.strategy for s in searchers], seed))
+            extra += sumo_output.args(
+                episode_label(scenario, [s.strategy for s in searchers], seed)
+            )
         with open_sumo(
             files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci, extra=extra
         ) as api:
@@ -196,16 +225,29 @@ class SumoBackend:
                     PlannerAgent(world, searcher, make, searcher.rng(seed), on_decision, on_booked)
                 )
             world.join(agents)
+            timeline = Timeline(lot.n_spots)
             try:  # set-up errors too become error records; open_sumo closes SUMO either way
                 bg.define_types(scenario.episode.speed_mps)
                 bg.prefill(taken)
                 world.settle()
-                drive(world, agents, catch=(Exception,))
+                world.origin = world.now()
+                timeline = Timeline(lot.n_spots, start_s=world.origin)
+
+                def observe(now: float) -> None:
+                    timeline.observe(
+                        now,
+                        lambda: lot_state(
+                            world.occupied(), world.turned_away(), [a.phase for a in agents]
+                        ),
+                    )
+
+                drive(world, agents, catch=(Exception,), observe=observe if population else None)
             except Exception as err:  # noqa: BLE001 - the records say what went wrong
                 for agent in agents:
                     if not agent.log.done:
                         agent.log.fail(err)
-        return EpisodeRun(scenario, ctx.settings.solver, [a.log for a in agents], sumo_version())
+        logs = [a.log for a in agents]
+        return EpisodeRun(scenario, ctx.settings.solver, logs, sumo_version(), timeline.rows)
 
 
 BACKEND = SumoBackend()

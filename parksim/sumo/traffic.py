@@ -26,19 +26,13 @@ from typing import Any
 
 import numpy as np
 
-from parksim.occupancy import TRAFFIC_STREAM
+from parksim.occupancy import ARRIVALS, SPOTS, STAYS, traffic_stream
 from parksim.scenario import TrafficSettings
 from parksim.sumo.netgen import NetMap
 
 FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
 BG_TYPE = "bg"
 SHADOW_TYPE = "shadow"
-ARRIVALS, STAYS, SPOTS = 0, 1, 2  # the traffic's random streams
-
-
-def traffic_stream(seed: int, which: int) -> np.random.Generator:
-    """One of the traffic's independent generators (``which``: ARRIVALS, STAYS or SPOTS)."""
-    return np.random.default_rng([int(seed), TRAFFIC_STREAM, which])
 
 
 def sumo_errors(api) -> tuple[type[BaseException], ...]:
