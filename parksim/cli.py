@@ -198,7 +198,12 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
 
 
 # Modules that add subcommands: each has ``register(subparsers)``.
-EXTENSIONS: tuple[str, ...] = ("parksim.sumo.cli", "parksim.experiments.cli", "parksim.osm.cli")
+EXTENSIONS: tuple[str, ...] = (
+    "parksim.sumo.cli",
+    "parksim.experiments.cli",
+    "parksim.osm.cli",
+    "parksim.crowd.cli",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

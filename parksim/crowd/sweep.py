@@ -1,0 +1,185 @@
+"""Populations swept over mixes, occupancies and seeds, on a process pool; resumable.
+
+Every episode is a (mix, occupancy, seed): its vehicle rows go to ``OUT.csv`` (the episode
+record's columns after ``lot_occupancy``) and its lot time series to ``OUT.timeline.csv``, in
+that order, each as one write flushed to disk. An episode is done when its timeline is written:
+``resume`` keeps the done episodes, drops the rows of any episode whose timeline is missing (a
+sweep killed between the two writes) and runs the rest. The files end sorted by episode and
+vehicle, so the same sweep gives the same bytes (timing columns aside) on any worker count.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+from collections.abc import Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from parksim.crowd.settings import SearcherSettings, mix_label
+from parksim.crowd.timeline import TIMELINE_COLUMNS
+from parksim.errors import InputError
+from parksim.record import COLUMNS
+
+KEY_COLUMNS = ("mix", "lot_occupancy", "seed")
+ROW_COLUMNS = ("lot_occupancy", *COLUMNS)
+TIMELINE_FILE_COLUMNS = (*KEY_COLUMNS, *TIMELINE_COLUMNS)
+Mix = tuple[tuple[str, float], ...]
+
+
+@dataclass(frozen=True)
+class CrowdEpisode:
+    scenario_path: str
+    mix: Mix
+    occupancy: float
+    seed: int
+    rate: float
+    duration_s: float
+    backend: str
+    solver: str | None
+
+    @property
+    def key(self) -> tuple[str, str, str]:
+        return (mix_label(self.mix), repr(self.occupancy), str(self.seed))
+
+
+def timeline_path(out: str | Path) -> Path:
+    out = Path(out)
+    return out.with_name(out.stem + ".timeline.csv")
+
+
+def run_one(ep: CrowdEpisode) -> tuple[tuple[str, str, str], list[dict], list[dict]]:
+    """One population episode (in a worker): its rows and its timeline, keyed."""
+    from parksim.episodes.engine import run_population
+    from parksim.scenario import OccupancySpec, load_scenario
+
+    scenario = load_scenario(ep.scenario_path)
+    scenario = replace(scenario, occupancy=OccupancySpec("random", free_fraction=1 - ep.occupancy))
+    population = SearcherSettings(ep.rate, ep.mix, duration_s=ep.duration_s)
+    result = run_population(scenario, population, ep.seed, ep.backend, ep.solver)
+    rows = [{"lot_occupancy": ep.occupancy, **r.row()} for r in result.records]
+    label = mix_label(ep.mix)
+    timeline = [
+        {"mix": label, "lot_occupancy": ep.occupancy, "seed": ep.seed, **t} for t in result.timeline
+    ]
+    return ep.key, rows, timeline
+
+
+def _lines(rows: Sequence[dict], columns: Sequence[str]) -> bytes:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    for row in rows:
+        writer.writerow("" if _nan(row[c]) else row[c] for c in columns)
+    return buffer.getvalue().encode("utf-8")
+
+
+def _nan(value) -> bool:
+    return isinstance(value, float) and value != value
+
+
+def _append(path: Path, data: bytes) -> None:
+    with open(path, "ab") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def _read(path: Path) -> tuple[list[str], list[list[str]]]:
+    text = path.read_text(encoding="utf-8")
+    if not text.endswith("\n"):  # a kill mid-line: the partial line is dropped
+        text = text[: text.rfind("\n") + 1]
+    lines = list(csv.reader(io.StringIO(text)))
+    return (lines[0], lines[1:]) if lines else ([], [])
+
+
+def _rewrite(path: Path, header: Sequence[str], body: list[list[str]]) -> None:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows(body)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(buffer.getvalue(), encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def _key_of(fields: list[str], header: list[str]) -> tuple[str, str, str]:
+    at = {c: i for i, c in enumerate(header)}
+    return (fields[at["mix"]], repr(float(fields[at["lot_occupancy"]])), fields[at["seed"]])
+
+
+def prepare(out: Path, resume: bool, overwrite: bool) -> set[tuple[str, str, str]]:
+    """The episodes already done (resume), after dropping half-written ones; fresh files
+    otherwise. Existing files are never replaced without ``overwrite`` or ``resume``."""
+    if not out.parent.is_dir():
+        raise InputError(f"--out {out}: the directory {out.parent} does not exist")
+    tl = timeline_path(out)
+    exists = [p for p in (out, tl) if p.exists()]
+    if exists and not (resume or overwrite):
+        raise InputError(f"{exists[0]} exists: pass --resume to go on with it, or --overwrite")
+    if overwrite or not exists:
+        _rewrite(out, ROW_COLUMNS, [])
+        _rewrite(tl, TIMELINE_FILE_COLUMNS, [])
+        return set()
+    header, rows = _read(out)
+    theader, trows = _read(tl) if tl.exists() else (list(TIMELINE_FILE_COLUMNS), [])
+    if tuple(header) != ROW_COLUMNS or tuple(theader) != TIMELINE_FILE_COLUMNS:
+        raise InputError(f"{out}: not a population sweep of this version; write to a new --out")
+    done = {_key_of(r, theader) for r in trows}
+    _rewrite(out, header, [r for r in rows if _key_of(r, header) in done])
+    _rewrite(tl, theader, trows)
+    return done
+
+
+def sort_files(out: Path) -> None:
+    """Sort both files by episode (mix, occupancy, seed) and vehicle / time."""
+    header, rows = _read(out)
+    at = {c: i for i, c in enumerate(header)}
+    rows.sort(
+        key=lambda r: (*_sortable(_key_of(r, header)), int(r[at["vehicle"]].lstrip("v") or 0))
+    )
+    _rewrite(out, header, rows)
+    tl = timeline_path(out)
+    theader, trows = _read(tl)
+    tat = {c: i for i, c in enumerate(theader)}
+    trows.sort(key=lambda r: (*_sortable(_key_of(r, theader)), float(r[tat["time_s"]])))
+    _rewrite(tl, theader, trows)
+
+
+def _sortable(key: tuple[str, str, str]) -> tuple[str, float, int]:
+    return key[0], float(key[1]), int(key[2])
+
+
+def run_crowd_sweep(
+    episodes: Sequence[CrowdEpisode],
+    out: str | Path,
+    workers: int = 1,
+    resume: bool = False,
+    overwrite: bool = False,
+) -> Iterator[tuple[int, int]]:
+    """Run the episodes not yet done; yields (done, total) as episodes finish."""
+    out = Path(out)
+    done = prepare(out, resume, overwrite)
+    todo = [ep for ep in episodes if ep.key not in done]
+    total, finished = len(todo), 0
+    if workers <= 1:
+        results = (run_one(ep) for ep in todo)
+        for _, rows, timeline in results:
+            _record(out, rows, timeline)
+            finished += 1
+            yield finished, total
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            futures = [pool.submit(run_one, ep) for ep in todo]
+            for future in as_completed(futures):
+                _, rows, timeline = future.result()
+                _record(out, rows, timeline)
+                finished += 1
+                yield finished, total
+    sort_files(out)
+
+
+def _record(out: Path, rows: list[dict], timeline: list[dict]) -> None:
+    _append(out, _lines(rows, ROW_COLUMNS))
+    _append(timeline_path(out), _lines(timeline, TIMELINE_FILE_COLUMNS))
