@@ -39,6 +39,9 @@ class EpisodeResult:
     seed: int = column(0, lambda f: f.seed)
     mix: str = column("", lambda f: f.mix, "the strategy mix of a population ('' for one ego)")
     vehicle: str = column("", lambda f: f.log.vehicle, "the searching vehicle's id")
+    role: str = column(
+        "searcher", lambda f: f.log.role, "searcher, or background (another driver searching)"
+    )
     arrival_s: float = column(
         0.0, lambda f: f.log.arrival_s, "when it reached the gate, from the population's start"
     )

@@ -19,8 +19,10 @@ from parksim.crowd.settings import SearcherSettings
 from parksim.scenario import TrafficSettings
 
 POPULATION_STREAM = 4  # beside parksim.occupancy's OCCUPANCY, PLANNER and TRAFFIC streams
-CLOCK, STRATEGY, STAY = 0, 1, 2
+CLOCK, STRATEGY, STAY, BACKGROUND_CLOCK, BACKGROUND_STAY = 0, 1, 2, 3, 4
 VEHICLE_PREFIX = "v"  # background cars are p..., a..., s...: searchers must not be
+BACKGROUND_PREFIX = "b"  # the background drivers that search
+BACKGROUND_INDEX = 1_000_000  # their planner streams come after every searcher's
 
 
 @dataclass(frozen=True)
@@ -32,6 +34,7 @@ class Arrival:
     index: int  # 1, 2, ...: its planner stream
     arrival_s: float
     stay_s: float
+    role: str = "searcher"
 
 
 def population_stream(seed: int, which: int) -> np.random.Generator:
@@ -75,4 +78,29 @@ def draw_arrivals(
         strategy = strategy_of(float(pick.random()), settings.mix)
         out.append(Arrival(f"{VEHICLE_PREFIX}{k}", strategy, k, t, draw_stay(stays, traffic)))
         t += float(clock.exponential(gap))
+    return tuple(out)
+
+
+def draw_background(
+    settings: SearcherSettings, traffic: TrafficSettings, seed: int
+) -> tuple[Arrival, ...]:
+    """The background drivers who do not know where a spot is free: the share
+    ``1 - informed_share`` of the traffic's arrivals over the population's ``duration_s``,
+    each searching with ``settings.background`` (their own streams: the searchers' draws do not
+    move when the informed share does)."""
+    rate = traffic.arrivals_per_hour * (1.0 - settings.informed_share)
+    if rate <= 0 or settings.duration_s <= 0:
+        return ()
+    clock = population_stream(seed, BACKGROUND_CLOCK)
+    stays = population_stream(seed, BACKGROUND_STAY)
+    out: list[Arrival] = []
+    t = float(clock.exponential(3600.0 / rate))
+    while t < settings.duration_s:
+        k = len(out) + 1
+        vehicle = f"{BACKGROUND_PREFIX}{k}"
+        stay = draw_stay(stays, traffic)
+        out.append(
+            Arrival(vehicle, settings.background, BACKGROUND_INDEX + k, t, stay, "background")
+        )
+        t += float(clock.exponential(3600.0 / rate))
     return tuple(out)

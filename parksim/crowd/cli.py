@@ -35,9 +35,21 @@ def cmd_crowd(args: argparse.Namespace) -> int:
         raise BadInput("--occupancy: fractions in [0, 1)")
     if args.rate <= 0 or args.duration <= 0 or args.workers < 1:
         raise BadInput("--rate and --duration must be > 0, --workers >= 1")
+    if not 0 <= args.informed <= 1:
+        raise BadInput("--informed: a share in [0, 1]")
     del scenario  # loaded to check it before any episode runs
     episodes = [
-        CrowdEpisode(args.scenario, mix, occ, seed, args.rate, args.duration, args.backend, None)
+        CrowdEpisode(
+            args.scenario,
+            mix,
+            occ,
+            seed,
+            args.rate,
+            args.duration,
+            args.backend,
+            None,
+            args.informed,
+        )
         for mix in mixes
         for occ in occupancies
         for seed in seeds
@@ -91,6 +103,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     crowd.add_argument("--baseline", help="the strategy the paired differences are against")
     crowd.add_argument("--rate", type=float, default=300.0, help="searching arrivals an hour")
+    crowd.add_argument(
+        "--informed",
+        type=float,
+        default=0.0,
+        help="share of the background arrivals that know a free spot (the rest search: meek)",
+    )
     crowd.add_argument("--duration", type=float, default=3600.0, help="seconds of arrivals")
     crowd.add_argument("--seeds", default="0..9", help="a count N, A..B or a,b,c")
     crowd.add_argument("--occupancy", default="0.85", help="occupied fractions at the start")

@@ -44,7 +44,7 @@ class SearcherSettings:
     arrivals_per_hour: float
     mix: tuple[tuple[str, float], ...]
     duration_s: float = 3600.0
-    informed_share: float = 1.0
+    informed_share: float = 0.0
     background: str = "meek"
 
     @property

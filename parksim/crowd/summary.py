@@ -33,7 +33,11 @@ def share_in(mix: str, strategy: str) -> float:
 
 
 def summarise_crowd(frame: pd.DataFrame, baseline: str | None = None) -> pd.DataFrame:
-    frame = frame[frame["outcome"] != "error"]
+    """The table; background drivers that search are their own rows (``meek (background)``)."""
+    frame = frame[frame["outcome"] != "error"].copy()
+    if "role" in frame:
+        others = frame["role"] == "background"
+        frame.loc[others, "strategy"] = frame.loc[others, "strategy"] + " (background)"
     parked = frame[frame["outcome"] == "parked"]
     per_episode = parked.groupby([*EPISODE, "strategy"])["cost"].mean().reset_index()
     rows = []

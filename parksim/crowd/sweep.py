@@ -39,6 +39,7 @@ class CrowdEpisode:
     duration_s: float
     backend: str
     solver: str | None
+    informed_share: float = 0.0
 
     @property
     def key(self) -> tuple[str, str, str]:
@@ -57,7 +58,9 @@ def run_one(ep: CrowdEpisode) -> tuple[tuple[str, str, str], list[dict], list[di
 
     scenario = load_scenario(ep.scenario_path)
     scenario = replace(scenario, occupancy=OccupancySpec("random", free_fraction=1 - ep.occupancy))
-    population = SearcherSettings(ep.rate, ep.mix, duration_s=ep.duration_s)
+    population = SearcherSettings(
+        ep.rate, ep.mix, duration_s=ep.duration_s, informed_share=ep.informed_share
+    )
     result = run_population(scenario, population, ep.seed, ep.backend, ep.solver)
     rows = [{"lot_occupancy": ep.occupancy, **r.row()} for r in result.records]
     label = mix_label(ep.mix)
@@ -136,9 +139,11 @@ def sort_files(out: Path) -> None:
     """Sort both files by episode (mix, occupancy, seed) and vehicle / time."""
     header, rows = _read(out)
     at = {c: i for i, c in enumerate(header)}
-    rows.sort(
-        key=lambda r: (*_sortable(_key_of(r, header)), int(r[at["vehicle"]].lstrip("v") or 0))
-    )
+    def vehicle(r: list[str]) -> tuple[str, int]:  # v1, v2, ... then b1, b2, ...
+        vid = r[at["vehicle"]]
+        return (vid[:1] != "v", int(vid[1:]) if vid[1:].isdigit() else 0)
+
+    rows.sort(key=lambda r: (*_sortable(_key_of(r, header)), *vehicle(r)))
     _rewrite(out, header, rows)
     tl = timeline_path(out)
     theader, trows = _read(tl)

@@ -41,6 +41,9 @@ class Timeline:
     start_s: float = 0.0
     interval_s: float = TIMELINE_INTERVAL_S
     rows: list[dict] = field(default_factory=list)
+    # lazy: read the state only at a tick (a stepped world whose steps meet every tick);
+    # otherwise at every call, so that the ticks a jump passes get the state before it
+    lazy: bool = False
     _last: LotState | None = None
 
     def __post_init__(self) -> None:
@@ -51,6 +54,12 @@ class Timeline:
         if self._last is None:  # the first sample: no state is known before it
             while self._next < now - 1e-9:
                 self._next += self.interval_s
+        if self.lazy:
+            if self._next <= now + 1e-9:
+                self._last = state()
+                while self._next <= now + 1e-9:
+                    self._emit(self._next, self._last)
+            return
         while self._last is not None and self._next < now - 1e-9:
             self._emit(self._next, self._last)
         self._last = state()

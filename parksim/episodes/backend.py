@@ -42,6 +42,7 @@ class Searcher:
     index: int = 0
     arrival_s: float | None = None
     stay_s: float | None = None
+    role: str = "searcher"  # or "background": one of the other drivers, searching as people do
 
     def rng(self, seed: int) -> np.random.Generator:
         """The first searcher draws from the episode's planner stream, the k-th from its own."""

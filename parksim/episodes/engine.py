@@ -8,9 +8,9 @@ recorder. A single-ego episode is the case of one searcher.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from parksim.crowd.arrivals import draw_arrivals
+from parksim.crowd.arrivals import draw_arrivals, draw_background
 from parksim.crowd.settings import SearcherSettings
 from parksim.episodes.backend import Searcher, searchers
 from parksim.episodes.backend import backend as backend_named
@@ -18,6 +18,8 @@ from parksim.episodes.recorder import EpisodeFacts, record
 from parksim.planners import strategy as strategy_spec
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario
+
+NO_INFORMED_ARRIVALS = 1e-9  # an hour: a moving lot whose arrivals all search
 
 
 def run_searchers(
@@ -73,10 +75,23 @@ def population_searchers(
 ) -> tuple[Searcher, ...]:
     """The searching vehicles a population brings: ids ``v1, v2, ...``, arrival times (from
     the population's start), strategies and stays drawn from the seed."""
+    cars = draw_arrivals(population, scenario.traffic, seed)
+    others = draw_background(population, scenario.traffic, seed)
     return tuple(
-        Searcher(a.vehicle, a.strategy, a.index, a.arrival_s, a.stay_s)
-        for a in draw_arrivals(population, scenario.traffic, seed)
+        Searcher(a.vehicle, a.strategy, a.index, a.arrival_s, a.stay_s, a.role)
+        for a in sorted((*cars, *others), key=lambda a: (a.arrival_s, a.role))
     )
+
+
+def informed_traffic(scenario: Scenario, population: SearcherSettings) -> Scenario:
+    """The scenario with only the informed share of its background arrivals (the others
+    search, as :func:`population_searchers` says). A lot with traffic keeps moving even when
+    no arrival is informed (an arrival rate of 0 would freeze it)."""
+    traffic = scenario.traffic
+    if traffic.arrivals_per_hour <= 0 or population.informed_share >= 1.0:
+        return scenario
+    rate = max(traffic.arrivals_per_hour * population.informed_share, NO_INFORMED_ARRIVALS)
+    return replace(scenario, traffic=replace(traffic, arrivals_per_hour=rate))
 
 
 def run_population(
@@ -92,7 +107,11 @@ def run_population(
     for name in population.strategies:
         strategy_spec(name, backend)
     cars = population_searchers(population, scenario, seed)
-    ran = impl.run(scenario, cars, seed, solver, population=True, **options)
+    if population.informed_share < 1.0:
+        strategy_spec(population.background, backend)
+    ran = impl.run(
+        informed_traffic(scenario, population), cars, seed, solver, population=True, **options
+    )
     mix = population.label
     records = [
         record(EpisodeFacts(ran.scenario, backend, seed, ran.solver, log, ran.sumo_version, mix))

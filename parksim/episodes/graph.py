@@ -142,6 +142,7 @@ class GraphAgent:
         self.speed = scenario.episode.speed_mps
         self.patience = scenario.episode.patience_s
         self.log = SearchLog(searcher.vehicle, searcher.strategy, limits_of(scenario))
+        self.log.role = searcher.role
         self.arrival_s = world.now() if searcher.arrival_s is None else searcher.arrival_s
         self.phase = "pending"
         self.due = self.arrival_s

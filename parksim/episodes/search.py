@@ -39,6 +39,7 @@ class SearchLog:
     free_at_entry: int = 0
     arrival_s: float = math.nan  # when it reached the gate (simulated seconds)
     queued_s: float = 0.0  # how long it waited at the gate before it could enter
+    role: str = "searcher"
     free_nodes_at_entry: frozenset[str] = frozenset()
     drive_m: float = 0.0
     search_time_s: float = 0.0

@@ -30,6 +30,7 @@ STRING_COLUMNS = (
     "solver",
     "mix",
     "vehicle",
+    "role",
     "outcome",
     "parked_node",
     "parked_spot",

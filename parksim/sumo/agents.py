@@ -59,6 +59,7 @@ class SumoAgent:
         self.vehicle = searcher.vehicle
         self.episode = world.scenario.episode
         self.log = SearchLog(searcher.vehicle, searcher.strategy, limits_of(world.scenario))
+        self.log.role = searcher.role
         # called at every decision, after sensing (sumo-reroute: at every node it enters)
         self.on_decision = on_decision
         self.on_booked = on_booked  # called when a stop is booked

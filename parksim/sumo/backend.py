@@ -76,6 +76,7 @@ class SumoWorld:
         self.origin = 0.0  # when the searchers' clock starts (after the warm-up)
         self._on_net: frozenset[str] | None = None  # the vehicles in the network, this step
         self._counter: int | None = None  # the lot's counter, this step
+        self._spot_areas = [tuple(netmap.areas_of_spot(s.id)) for s in self.lot.spots]
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -120,7 +121,14 @@ class SumoWorld:
         (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
         twin area does not count twice). Read once per step: every car reads the same."""
         if self._counter is None:
-            self._counter = sum(not self.traffic.spot_taken(s.id) for s in self.lot.spots)
+            count = self.api.parkingarea.getVehicleCount
+            taken = 0
+            for areas in self._spot_areas:
+                for area in areas:
+                    if count(area):
+                        taken += 1
+                        break
+            self._counter = len(self._spot_areas) - taken
         return self._counter
 
     def occupied(self) -> int:
@@ -231,7 +239,7 @@ class SumoBackend:
                 bg.prefill(taken)
                 world.settle()
                 world.origin = world.now()
-                timeline = Timeline(lot.n_spots, start_s=world.origin)
+                timeline = Timeline(lot.n_spots, start_s=world.origin, lazy=True)
 
                 def observe(now: float) -> None:
                     timeline.observe(

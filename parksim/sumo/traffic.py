@@ -60,6 +60,7 @@ class Traffic:
     holding: dict[str, str] = field(default_factory=dict)  # background car -> spot
     parked_in: dict[str, str] = field(default_factory=dict)  # parked car -> area
     shadows: dict[str, str] = field(default_factory=dict)  # spot -> shadow vehicle
+    searcher_spots: dict[str, str] = field(default_factory=dict)  # shadowed searcher -> spot
     unsettled: set[str] = field(default_factory=set)  # pre-filled cars not yet in their stalls
     arrivals: int = 0
     turned_away: int = 0
@@ -148,6 +149,9 @@ class Traffic:
         sim = self.api.simulation
         for vid in sim.getParkingEndingVehiclesIDList():
             self.parked_in.pop(vid, None)
+            if vid in self.searcher_spots:  # a searcher leaves after its stay
+                self._drop_shadow(self.searcher_spots.pop(vid))
+                continue
             if vid in searchers or vid not in self.holding:
                 continue
             spot = self.holding.pop(vid)
@@ -175,6 +179,10 @@ class Traffic:
                 holder = self.claims.get(spot)
                 if holder is not None and holder not in searchers:
                     self._reclaim(holder, exclude=(spot,))
+                if self.mirror_twins and spot not in self.shadows:
+                    # SUMO's own search must see this stall taken in its twin area too
+                    self._add_shadow(spot, area)
+                    self.searcher_spots[vid] = spot
                 continue
             if others:  # a searcher parked there earlier in the same step: move on
                 self.parked_in.pop(vid)

@@ -90,10 +90,15 @@ def test_the_summary_pairs_strategies_inside_episodes(scenario, tmp_path):
     row = table[(table["mix"] == "guarded=0.6 meek=0.4") & (table["strategy"] == "guarded")]
     assert len(row) == 1 and row["pairs"].iloc[0] == 3
     # the paired difference is the mean of the per-episode differences
-    parked = frame[(frame["outcome"] == "parked") & (frame["mix"] == "guarded=0.6 meek=0.4")]
+    parked = frame[
+        (frame["outcome"] == "parked")
+        & (frame["mix"] == "guarded=0.6 meek=0.4")
+        & (frame["role"] == "searcher")
+    ]
     means = parked.groupby(["seed", "strategy"])["cost"].mean().unstack()
     assert row["diff"].iloc[0] == pytest.approx((means["guarded"] - means["meek"]).mean())
     assert table[table["strategy"] == "meek"]["diff"].isna().all()
+    assert "meek (background)" in set(table["strategy"])
 
 
 def test_mixes_from_the_command_line():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 
 import pytest
 from scipy.stats import chisquare
@@ -63,7 +64,8 @@ def test_the_shares_of_strategies_in_the_rows_match_the_mix():
     sc = lot()
     counts: Counter[str] = Counter()
     for seed in range(12):
-        counts.update(r.strategy for r in run_population(sc, population(), seed).records)
+        rows = run_population(sc, population(), seed).records
+        counts.update(r.strategy for r in rows if r.role == "searcher")
     total = sum(counts.values())
     assert total > 800
     observed = [counts[name] for name, _ in MIX]
@@ -137,12 +139,27 @@ def test_the_timeline_counts_what_the_rows_say():
 def test_a_row_per_vehicle_with_the_episode_key():
     sc = lot()
     result = run_population(sc, population(), 1)
-    rows = result.records
+    rows = [r for r in result.records if r.role == "searcher"]
     assert [r.vehicle for r in rows] == [f"v{k}" for k in range(1, len(rows) + 1)]
     assert {r.mix for r in rows} == {"guarded=0.2 meek=0.3 prudent=0.5"}
     parked = [r for r in rows if r.outcome == "parked"]
     assert parked and all(r.parked_spot.startswith(r.parked_node) for r in parked)
     assert all(r.arrival_s > 0 and r.search_time_s > 0 for r in parked)
+
+
+def test_background_drivers_search_unless_informed():
+    """By default the background arrivals that come during the population's time search
+    (meek); with ``informed_share = 1`` they all know their spot, as in the single-ego
+    episodes, and none is a row; the searchers' own draws do not move."""
+    sc = lot(arrivals_per_hour=600.0)
+    default = run_population(sc, population(), 3).records
+    informed = run_population(sc, replace(population(), informed_share=1.0), 3).records
+    background = [r for r in default if r.role == "background"]
+    assert len(background) > 50 and {r.strategy for r in background} == {"meek"}
+    assert all(r.vehicle.startswith("b") for r in background)
+    assert all(r.role == "searcher" for r in informed)
+    searchers = [(r.vehicle, r.strategy, r.arrival_s) for r in default if r.role == "searcher"]
+    assert searchers == [(r.vehicle, r.strategy, r.arrival_s) for r in informed]
 
 
 def test_the_single_ego_is_unchanged_beside_the_machinery():
