@@ -21,7 +21,8 @@ def plot_cost_by_share(summary: pd.DataFrame, results: str | Path) -> Path:
     share of the mix it ran in."""
     out = plot_path(results)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for (strategy, occ), group in summary.groupby(["strategy", "lot_occupancy"], sort=True):
+    searchers = summary[~summary["strategy"].str.endswith("(background)")]
+    for (strategy, occ), group in searchers.groupby(["strategy", "lot_occupancy"], sort=True):
         g = group.sort_values("share_in_mix")
         label = f"{strategy} ({occ:.0%} occupied)"
         line = ax.plot(g["share_in_mix"], g["cost"], marker="o", label=label)[0]
