@@ -139,6 +139,7 @@ def sort_files(out: Path) -> None:
     """Sort both files by episode (mix, occupancy, seed) and vehicle / time."""
     header, rows = _read(out)
     at = {c: i for i, c in enumerate(header)}
+
     def vehicle(r: list[str]) -> tuple[str, int]:  # v1, v2, ... then b1, b2, ...
         vid = r[at["vehicle"]]
         return (vid[:1] != "v", int(vid[1:]) if vid[1:].isdigit() else 0)
