@@ -212,6 +212,7 @@ EXTENSIONS: tuple[str, ...] = (
     "parksim.commands.sumo",
     "parksim.commands.sweep",
     "parksim.commands.osm",
+    "parksim.commands.crowd",
 )
 
 

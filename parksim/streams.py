@@ -17,3 +17,11 @@ TRAFFIC_STREAM = 3
 def stream(seed: int, which: int) -> np.random.Generator:
     """An independent generator for one purpose of one episode."""
     return np.random.default_rng([int(seed), which])
+
+
+ARRIVALS, STAYS, SPOTS = 0, 1, 2  # the background traffic's own streams
+
+
+def traffic_stream(seed: int, which: int) -> np.random.Generator:
+    """One of the background traffic's independent generators (arrivals, stays, spot choices)."""
+    return np.random.default_rng([int(seed), TRAFFIC_STREAM, which])

@@ -1,0 +1,106 @@
+"""Who arrives when, with which strategy: drawn from the episode's seed, on its own streams.
+
+Arrival times are a Poisson process (exponential gaps at ``arrivals_per_hour``) over
+``duration_s`` from ``start_s``; the k-th arrival's strategy comes from one uniform draw
+``u_k`` against the mix's cumulative shares, and its parking time from the traffic's stay
+distribution. Each quantity has its own stream, so two mixes run with one seed have the same
+arrival times, the same stays and the same ``u_k``: moving a share from one strategy to
+another changes the strategy of the fewest vehicles (a paired comparison across mixes).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from parksim.crowd.settings import SearcherSettings
+from parksim.scenario import TrafficSettings
+
+POPULATION_STREAM = 4  # beside parksim.occupancy's OCCUPANCY, PLANNER and TRAFFIC streams
+CLOCK, STRATEGY, STAY, BACKGROUND_CLOCK, BACKGROUND_STAY = 0, 1, 2, 3, 4
+VEHICLE_PREFIX = "v"  # background cars are p..., a..., s...: searchers must not be
+BACKGROUND_PREFIX = "b"  # the background drivers that search
+BACKGROUND_INDEX = 1_000_000  # their planner streams come after every searcher's
+
+
+@dataclass(frozen=True)
+class Arrival:
+    """One searching vehicle of a population."""
+
+    vehicle: str
+    strategy: str
+    index: int  # 1, 2, ...: its planner stream
+    arrival_s: float
+    stay_s: float
+    role: str = "searcher"
+
+
+def population_stream(seed: int, which: int) -> np.random.Generator:
+    return np.random.default_rng([int(seed), POPULATION_STREAM, which])
+
+
+def draw_stay(rng: np.random.Generator, traffic: TrafficSettings) -> float:
+    """One parking time from the scenario's stay distribution (at least a second)."""
+    if traffic.stay_distribution == "fixed":
+        return max(traffic.stay_mean_s, 1.0)
+    if traffic.stay_distribution == "lognormal":
+        mu = math.log(max(traffic.stay_mean_s, 1e-9)) - traffic.stay_sigma**2 / 2
+        return max(float(rng.lognormal(mu, traffic.stay_sigma)), 1.0)
+    return max(float(rng.exponential(traffic.stay_mean_s)), 1.0)
+
+
+def strategy_of(u: float, mix: tuple[tuple[str, float], ...]) -> str:
+    """The strategy whose cumulative share first exceeds ``u`` (the last one otherwise)."""
+    total = 0.0
+    for name, share in mix:
+        total += share
+        if u < total:
+            return name
+    return mix[-1][0]
+
+
+def draw_arrivals(
+    settings: SearcherSettings, traffic: TrafficSettings, seed: int, start_s: float = 0.0
+) -> tuple[Arrival, ...]:
+    """The searching vehicles of one episode, in order of arrival."""
+    if settings.arrivals_per_hour <= 0 or settings.duration_s <= 0:
+        return ()
+    clock = population_stream(seed, CLOCK)
+    pick = population_stream(seed, STRATEGY)
+    stays = population_stream(seed, STAY)
+    gap = 3600.0 / settings.arrivals_per_hour
+    out: list[Arrival] = []
+    t = start_s + float(clock.exponential(gap))
+    while t < start_s + settings.duration_s:
+        k = len(out) + 1
+        strategy = strategy_of(float(pick.random()), settings.mix)
+        out.append(Arrival(f"{VEHICLE_PREFIX}{k}", strategy, k, t, draw_stay(stays, traffic)))
+        t += float(clock.exponential(gap))
+    return tuple(out)
+
+
+def draw_background(
+    settings: SearcherSettings, traffic: TrafficSettings, seed: int
+) -> tuple[Arrival, ...]:
+    """The background drivers who do not know where a spot is free: the share
+    ``1 - informed_share`` of the traffic's arrivals over the population's ``duration_s``,
+    each searching with ``settings.background`` (their own streams: the searchers' draws do not
+    move when the informed share does)."""
+    rate = traffic.arrivals_per_hour * (1.0 - settings.informed_share)
+    if rate <= 0 or settings.duration_s <= 0:
+        return ()
+    clock = population_stream(seed, BACKGROUND_CLOCK)
+    stays = population_stream(seed, BACKGROUND_STAY)
+    out: list[Arrival] = []
+    t = float(clock.exponential(3600.0 / rate))
+    while t < settings.duration_s:
+        k = len(out) + 1
+        vehicle = f"{BACKGROUND_PREFIX}{k}"
+        stay = draw_stay(stays, traffic)
+        out.append(
+            Arrival(vehicle, settings.background, BACKGROUND_INDEX + k, t, stay, "background")
+        )
+        t += float(clock.exponential(3600.0 / rate))
+    return tuple(out)
