@@ -37,36 +37,9 @@ from parksim.lot import Aisle, Entrance, Exit, Lot, Node, make_lot
 from parksim.planners import PlanContext, make_planner
 from parksim.planners.base import directions
 from parksim.planners.bayes import expected_cost_at_entrance
+from tests.lots import l_lot
 
 LIMITED = ("guarded", "secure", "expected", "meek")
-
-
-def _two_way(*pairs: tuple[str, str]) -> list[tuple[str, str]]:
-    return [c for a, b in pairs for c in ((a, b), (b, a))]
-
-
-def _l_lot() -> Lot:
-    nodes = [
-        Node("J1", 0, 0, "connector"),
-        Node("a1", 1, 0, "spot", ("u", "d"), aisle=1),
-        Node("a2", 2, 0, "spot", ("u", "d"), aisle=1),
-        Node("J2", 3, 0, "connector"),
-        Node("b1", 3, 1, "spot", ("u",), aisle=2),
-        Node("b2", 3, 2, "spot", ("u",), aisle=2),
-        Node("J3", 3, 3, "connector"),
-        Node("K", 0, 3, "connector"),
-        Node("E", -1, 0, "entrance"),
-    ]
-    connections = _two_way(("E", "J1"), ("J1", "a1"), ("a1", "a2"), ("a2", "J2"))
-    connections += [("J2", "b1"), ("b1", "b2"), ("b2", "J3")]
-    connections += _two_way(("J1", "K"), ("K", "J3"))
-    aisles = [
-        Aisle(1, ("a1", "a2"), ("J1", "J2")),
-        Aisle(2, ("b1", "b2"), ("J2", "J3"), two_way=False),
-    ]
-    return make_lot(
-        nodes, connections, aisles, [Entrance("E", "J1")], [Exit("out", "J3")], door=(3.0, 3.0)
-    )
 
 
 def _trap_lot() -> Lot:
@@ -130,7 +103,7 @@ L_CASES = [
 
 @pytest.mark.parametrize("costs,k", L_CASES, ids=[f"k{k}-{i}" for i, (_, k) in enumerate(L_CASES)])
 def test_bayes_value_is_its_exact_mean_on_the_l_lot(costs, k):
-    ctx = _ctx(_l_lot(), **costs)
+    ctx = _ctx(l_lot(), **costs)
     bayes = _exhaustive_costs(ctx, "bayes", k)
     assert expected_cost_at_entrance(ctx, k) == pytest.approx(bayes.mean(), rel=1e-9, abs=1e-9)
     for name in LIMITED:
@@ -138,9 +111,9 @@ def test_bayes_value_is_its_exact_mean_on_the_l_lot(costs, k):
         assert other.mean() >= bayes.mean() - 1e-9 * max(1.0, bayes.mean()), name
 
 
-def test_bayes_passes_a_free_spot_for_a_better_one_on_the_l_lot():
+def test_bayes_passes_a_free_spot_for_a_better_one_on_thel_lot():
     """Not vacuous: with a heavy terminal weight it drives past a free a1 towards the door."""
-    ctx = _ctx(_l_lot(), edge_cost="unit", w_terminal=20.0)
+    ctx = _ctx(l_lot(), edge_cost="unit", w_terminal=20.0)
     at_a1 = Knowledge.at_entrance(3, "E").arrive("J1", 0, 3).arrive("a1", 1, 3)
     decision = make_planner("bayes", ctx).decide(at_a1, np.random.default_rng(0))
     assert not decision.park and decision.next == "a2"

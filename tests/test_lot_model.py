@@ -21,12 +21,12 @@ import pytest
 
 from parksim.costs import CostSettings, build_costs
 from parksim.knowledge import Knowledge
-from parksim.lot import Aisle, Entrance, Exit, Node, make_lot
 from parksim.planners import PlanContext, make_planner
 from parksim.planners import actions as act
 from parksim.planners.base import directions
 from parksim.planners.worst_case import exact_guarded
 from parksim.routes import geometry, reach
+from tests.lots import l_lot
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -37,27 +37,7 @@ def _two_way(*pairs: tuple[str, str]) -> list[tuple[str, str]]:
 
 @pytest.fixture(scope="module")
 def lot():
-    nodes = [
-        Node("J1", 0, 0, "connector"),
-        Node("a1", 1, 0, "spot", ("u", "d"), aisle=1),
-        Node("a2", 2, 0, "spot", ("u", "d"), aisle=1),
-        Node("J2", 3, 0, "connector"),
-        Node("b1", 3, 1, "spot", ("u",), aisle=2),
-        Node("b2", 3, 2, "spot", ("u",), aisle=2),
-        Node("J3", 3, 3, "connector"),
-        Node("K", 0, 3, "connector"),
-        Node("E", -1, 0, "entrance"),
-    ]
-    connections = _two_way(("E", "J1"), ("J1", "a1"), ("a1", "a2"), ("a2", "J2"))
-    connections += [("J2", "b1"), ("b1", "b2"), ("b2", "J3")]
-    connections += _two_way(("J1", "K"), ("K", "J3"))
-    aisles = [
-        Aisle(1, ("a1", "a2"), ("J1", "J2")),
-        Aisle(2, ("b1", "b2"), ("J2", "J3"), two_way=False),
-    ]
-    return make_lot(
-        nodes, connections, aisles, [Entrance("E", "J1")], [Exit("out", "J3")], door=(3.0, 3.0)
-    )
+    return l_lot()
 
 
 @pytest.fixture(scope="module")
