@@ -98,6 +98,8 @@ class Lot:
     points: Mapping[str, tuple[float, float]] = field(default_factory=dict)
     forbidden_turns: frozenset[tuple[str, str, str]] = frozenset()  # (prev, node, next)
     layout: object | None = None  # what a builder was given (the grid: its Layout)
+    lengths: Mapping[tuple[str, str], float] = field(default_factory=dict, repr=False)
+    # driven lengths of moves where they are not the straight line (a network's lane lengths)
     id_hint: str = ""  # how node ids look, for error messages
 
     # --- structure --------------------------------------------------------------------
@@ -171,6 +173,10 @@ class Lot:
         return 0 if self.aisle(aisle_id).ends[0] == end else 1
 
     def edge_length(self, a: str, b: str) -> float:
+        """The move's driven length: the builder's, else the straight line between the nodes."""
+        known = self.lengths.get((a, b))
+        if known is not None:
+            return known
         na, nb = self.nodes[a], self.nodes[b]
         return math.hypot(na.x - nb.x, na.y - nb.y)
 
