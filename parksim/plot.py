@@ -56,6 +56,78 @@ def _drawn_links(lot: Lot) -> list[tuple[str, str]]:
     return out
 
 
+def _title(scenario: Scenario, record: EpisodeResult) -> str:
+    if record.outcome == "parked":
+        costs = scenario.context().costs
+        return (
+            f"{record.scenario}: {record.strategy}, J = {record.cost:.2f}"
+            f" = {costs.w_running:g} x {record.cost_running:.2f} (driving)"
+            f" + {costs.w_terminal:g} x {record.cost_terminal:.2f} (walking)"
+            f"\noracle {record.oracle_cost:.2f}, regret {record.regret:.2f}"
+        )
+    return f"{record.scenario}: {record.strategy}, {record.outcome}"
+
+
+def _save(fig, out: str | Path) -> Path:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def plot_network_episode(
+    scenario: Scenario, record: EpisodeResult, out: str | Path, free_spots: Collection[str]
+) -> Path:
+    """A lot read from a SUMO network, drawn in its own coordinates (y up): every lane the car
+    may drive, each place where the network puts it, and the path along the lanes driven."""
+    from parksim.scenario import sumo_lot_for
+
+    assert scenario.network is not None
+    source = sumo_lot_for(scenario.network)
+    lot = source.lot
+    xs = [x for shape in source.shapes.values() for x, _ in shape]
+    ys = [y for shape in source.shapes.values() for _, y in shape]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 1.0)
+    scale = 10.0 / span
+    fig, ax = plt.subplots(
+        figsize=(
+            max(7.5, (max(xs) - min(xs)) * scale + 2),
+            max(4.0, (max(ys) - min(ys)) * scale + 2),
+        )
+    )
+    for shape in source.shapes.values():
+        ax.plot(*zip(*shape, strict=False), color="#cfd8dc", lw=3, zorder=1)
+    for spot in lot.spots:
+        place = source.places[spot.id]
+        free = spot.id in free_spots
+        ax.plot(place.x, place.y, "s", ms=4, color=FREE if free else TAKEN, zorder=2)
+    drive = source.drive_shape(record.path)
+    if len(drive) > 1:
+        ax.plot(*zip(*drive, strict=False), color=PATH, lw=2, zorder=3, label="ego path")
+    if record.parked_node:
+        shape = source.shapes[record.parked_node]
+        ax.plot(
+            *zip(*shape, strict=False),
+            color=TOOK,
+            lw=3,
+            zorder=4,
+            label=f"parked on {record.parked_node}",
+        )
+    ax.plot(*lot.door, "*", color="#1e88e5", ms=18, zorder=5, label="door")
+    gate = source.shapes[scenario.network.entrance]
+    ax.plot(*gate[-1], ">", color="black", ms=10, zorder=5, label="entrance")
+    ax.plot([], [], "s", color=FREE, label="free place")
+    ax.plot([], [], "s", color=TAKEN, label="taken place")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(_title(scenario, record), fontsize=10)
+    fig.legend(loc="lower center", ncol=4, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return _save(fig, out)
+
+
 def plot_episode(
     scenario: Scenario,
     record: EpisodeResult,
@@ -66,6 +138,8 @@ def plot_episode(
     lot = scenario.lot()
     if free_spots is None:
         free_spots = draw_free_spots(lot, scenario.occupancy, record.seed)
+    if scenario.network is not None:
+        return plot_network_episode(scenario, record, out, free_spots)
     col_gap, row_gap = _spacing(lot)
     width, depth = col_gap * 0.9, min(row_gap * 0.32, col_gap * 2.0)
     xs_all = [n.x for n in lot.nodes.values() if n.kind != "entrance"]

@@ -81,6 +81,17 @@ class SumoLot:
     arrivals: dict[str, str] = field(repr=False)  # edge -> the planner node entering it reaches
     move_edges: dict[tuple[str, str], tuple[str, ...]] = field(repr=False)
     edge_lengths: dict[str, float] = field(repr=False)  # the edges the car may drive
+    shapes: dict[str, tuple[tuple[float, float], ...]] = field(repr=False)  # their lane 0
+
+    def drive_shape(self, path: Iterable[str]) -> list[tuple[float, float]]:
+        """The lane geometry of a planner path, edge after edge (for pictures)."""
+        nodes = list(path)
+        points: list[tuple[float, float]] = []
+        for a, b in zip(nodes, nodes[1:], strict=False):
+            for edge in self.move_edges.get((a, b), ()):
+                points.extend(self.shapes.get(edge, ()))
+        return points
+
     bounds: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
 
 
@@ -208,7 +219,15 @@ def read_sumo_lot(spec: NetworkSpec) -> SumoLot:
             raise _fail(
                 spec, f"the exit {spec.exit!r} is unreachable from parking on edge {edge_id}"
             )
-    return _build(spec, net, places, reached, ((x0, y0, x1, y1)))
+    built = _build(spec, net, places, reached, (x0, y0, x1, y1))
+    lot = built.lot
+    if not lot.can_complete(ENTRANCE, lot.entrance_corner, frozenset(lot.searched_aisles)):
+        raise _fail(
+            spec,
+            "no drive from the entrance covers every parking aisle once by junctions and"
+            " streets without places (the planners' traversals need one)",
+        )
+    return built
 
 
 def _build(spec, net, places, reached, bounds) -> SumoLot:
@@ -353,6 +372,10 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
         arrivals=arrivals,
         move_edges=move_edges,
         edge_lengths={eid: e.getLength() for eid, e in edges.items()},
+        shapes={
+            eid: tuple((float(x), float(y)) for x, y, *_ in e.getLane(0).getShape())
+            for eid, e in edges.items()
+        },
         bounds=bounds,
     )
 

@@ -6,6 +6,11 @@
   aisles still unexplored. Because a traversal is fixed by the order in which it drives the
   aisles, :func:`aisle_orders` and :func:`sample_aisle_orders` give the same set (or a uniform
   sample of it) as orders, which :func:`order_costs` prices for all actions at once.
+  On a lot of any shape the same rules hold (forward only, each aisle once, the lot's own
+  connections and forbidden turns): secure lists the orders exactly while
+  :func:`count_vehicle_actions` stays under the cap, and beyond it draws them step by step
+  (:func:`sample_aisle_orders`, uniform only on lots where any order is a traversal) and flags
+  the decision ``approximate``.
 * ``A_p(k)``, the lot's (Algorithm 1): every arrangement of free nodes over the unvisited spot
   nodes that can hold ``n_a(k)`` free spots, as a boolean matrix (arrangements x nodes).
 """

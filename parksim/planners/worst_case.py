@@ -10,6 +10,15 @@ left out, since ``max_p min(P, x_p) = min(P, max_p x_p)`` lets the caller add it
   done as one array operation.
 * :func:`enumerated`: the definitions themselves over the listed (or sampled) action sets: the
   payoff ``J~`` of every (action, arrangement) pair as one array, then max/min over its axes.
+
+On a lot of any shape (SPEC section 10, e.g. one read from a SUMO network) the closed forms
+carry over unchanged: guarded and expected need only ``c*_g``, the cheapest admissible walk from
+the first move ``g`` to each unvisited place, which :func:`parksim.routes.reach` finds as a
+shortest path over (node, heading) states that never enters an aisle already driven in this
+lap (the paper's "each aisle once"), never U-turns, and keeps the network's forbidden turns;
+aisles are one-way or two-way as the lot says. Revisiting a driven aisle as a mere passage is
+not an admissible walk, so a network whose aisles cannot all be covered that way is refused by
+its reader rather than searched with a wrong rule.
 """
 
 from __future__ import annotations

@@ -32,8 +32,6 @@ from parksim.planners import Planner, observe_truth, strategy
 if TYPE_CHECKING:
     from parksim.sumo.backend import SumoWorld
 
-ENTRANCE_EDGE = "entrance"
-EXIT_EDGES = ("exit", "leave")  # the ways out through the gate
 PARK_DURATION_S = 1e6
 SETTLE_LIMIT_S = 60.0  # at most this long to get a car into the network or into its stall
 DECISION_LIMIT = 1000  # decisions at one instant without a move: only a livelock gets there
@@ -70,7 +68,7 @@ class SumoAgent:
         self.start_time = 0.0
         self.odo0 = 0.0
         self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
-        self.last_edge = ENTRANCE_EDGE
+        self.last_edge = self.netmap.entrance_edge
         self.log.co2_g = self.log.fuel_g = 0.0  # nothing emitted in the lot until it drives
 
     def act(self, now: float) -> None:
@@ -145,7 +143,7 @@ class SumoAgent:
         odometer restart there)."""
         if self.gate is None:
             return False
-        if self.api.vehicle.getRoadID(self.vehicle) == ENTRANCE_EDGE:
+        if self.api.vehicle.getRoadID(self.vehicle) == self.netmap.entrance_edge:
             self.gate = self._gate_odometer()
             return False
         self.start_time, self.odo0, self.gate = now, self.gate, None
@@ -203,7 +201,7 @@ class PlannerAgent(SumoAgent):
         self.truth = log.free_nodes_at_entry
         self.knowledge = Knowledge.at_entrance(log.free_at_entry)
         log.cycles += 1  # the entrance: the first node where the vehicle decides
-        self.decide(ENTRANCE_EDGE)
+        self.decide(self.netmap.entrance_edge)
 
     def decide(self, edge: str) -> None:
         """Ask the planner until it gives a move, a park that books, or the lap gives out.
@@ -236,9 +234,16 @@ class PlannerAgent(SumoAgent):
                 )
                 continue
             if decision.next is not None:
-                self.api.vehicle.setRoute(
-                    self.vehicle, [edge, *self.netmap.move_edges(knowledge.here, decision.next)]
-                )
+                ahead = self.netmap.move_edges(knowledge.here, decision.next)
+                if not ahead:  # the next node is the end of this edge: decide there at once
+                    if not log.entered(decision.next):
+                        self.knowledge, self.expected = knowledge, None
+                        self.finish_timeout(world.now() - self.start_time)
+                        return
+                    knowledge = self.arrive(knowledge, decision.next, world.now() - self.start_time)
+                    unbookable.clear()
+                    continue
+                self.api.vehicle.setRoute(self.vehicle, [edge, *ahead])
                 self.knowledge, self.expected = knowledge, decision.next
                 return
             # the lap is complete without parking
@@ -304,12 +309,11 @@ class PlannerAgent(SumoAgent):
     def book(self, node: str, edge: str) -> bool:
         """Book a stop at a free spot of ``node`` beside ``edge`` that no other searcher has
         booked; False if none can be reached."""
-        heading = edge.rsplit(".", 1)[1]
         booked = self.world.targets(but=self)
         for spot in self.world.free_spots_at(node):
             if spot in booked:
                 continue
-            area = f"{spot}.{heading}"
+            area = self.netmap.area_for(spot, edge)
             try:
                 self.api.vehicle.setParkingAreaStop(self.vehicle, area, duration=PARK_DURATION_S)
             except self.world.errors:
@@ -343,7 +347,7 @@ class RerouteAgent(SumoAgent):
         best = None
         for area in self.netmap.all_areas:
             edge = self.netmap.lane_of_area(area).rsplit("_", 1)[0]
-            route = sim.findRoute(ENTRANCE_EDGE, edge)
+            route = sim.findRoute(self.netmap.entrance_edge, edge)
             if route.edges and (best is None or route.length < best[0] - 1e-9):
                 best = (route.length, area, tuple(route.edges))
         if best is None:
@@ -392,12 +396,17 @@ class RerouteAgent(SumoAgent):
         if edge == self.last_edge or edge.startswith(":"):
             return
         self.last_edge = edge
-        if edge in EXIT_EDGES:  # sent out through the gate
+        if edge in self.netmap.exit_edges:  # sent out through the gate
             self.give_up(elapsed, patience)
             return
         node = self.netmap.node_of_edge(edge)
         if node is None:
             return
+        for passed in self.netmap.passed(log.path[-1], node):  # at the end of a parking lane
+            if not log.entered(passed):
+                log.replans = self.reroutes
+                self.finish_timeout(elapsed)
+                return
         if not log.entered(node):
             log.replans = self.reroutes
             self.finish_timeout(elapsed)

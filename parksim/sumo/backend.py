@@ -21,7 +21,6 @@ from parksim.planners import make_planner
 from parksim.scenario import Scenario
 from parksim.sumo import sumo_version
 from parksim.sumo.agents import (
-    ENTRANCE_EDGE,
     SETTLE_LIMIT_S,
     BookedHook,
     DecisionHook,
@@ -33,6 +32,7 @@ from parksim.sumo.controller import open_sumo, step_length
 from parksim.sumo.netgen import NetMap, net_for
 from parksim.sumo.outputs import SumoOutputs, episode_label
 from parksim.sumo.traffic import Traffic, sumo_errors
+from parksim.sumo.user_net import UserNetMap, user_net_files
 
 REROUTE = "sumo-reroute"
 SEARCHER_TYPE = "ego"
@@ -40,10 +40,21 @@ SEARCHER_ROUTE = "ego_start"
 DEFAULT_EMISSION_CLASS = "HBEFA4/PC_petrol_Euro-4"  # SUMO 1.28's default passenger car
 
 
-def door_xy(netmap: NetMap, point: tuple[float, float]) -> tuple[float, float]:
-    """A lot point in SUMO coordinates (the same scale as the nodes; y points up)."""
-    sx, sy = netmap.scale
-    return (point[0] * sx, -point[1] * sy)
+def door_xy(netmap: NetMap | UserNetMap, point: tuple[float, float]) -> tuple[float, float]:
+    """A lot point in SUMO coordinates."""
+    return netmap.to_sumo(point)
+
+
+def network_of(scenario: Scenario) -> tuple[NetMap | UserNetMap, Any]:
+    """The map and the files of the scenario's SUMO network: generated from its layout, or
+    the network it names."""
+    if scenario.network is not None:
+        from parksim.scenario import sumo_lot_for
+
+        netmap = UserNetMap(sumo_lot_for(scenario.network))
+        netmap.check_runnable()
+        return netmap, user_net_files(netmap)
+    return NetMap(scenario.lot()), net_for(scenario)
 
 
 class SumoWorld:
@@ -52,7 +63,7 @@ class SumoWorld:
     def __init__(
         self,
         api: Any,  # libsumo or traci: the same API
-        netmap: NetMap,
+        netmap: NetMap | UserNetMap,
         scenario: Scenario,
         traffic: Traffic,
         door_xy: tuple[float, float],
@@ -128,7 +139,7 @@ class SumoWorld:
             vt.setMaxSpeed(SEARCHER_TYPE, speed)
             vt.setSpeedDeviation(SEARCHER_TYPE, 0.0)
             vt.setEmissionClass(SEARCHER_TYPE, self.emission_class)
-            self.api.route.add(SEARCHER_ROUTE, [ENTRANCE_EDGE])
+            self.api.route.add(SEARCHER_ROUTE, [self.netmap.entrance_edge])
             self._searcher_type = True
         self.api.vehicle.add(vehicle, SEARCHER_ROUTE, typeID=SEARCHER_TYPE, departSpeed="max")
         self.api.vehicle.setSpeedFactor(vehicle, 1.0)
@@ -165,8 +176,7 @@ class SumoBackend:
             scenario = replace(scenario, traffic=replace(scenario.traffic, arrivals_per_hour=0.0))
         ctx = scenario.context(solver)
         lot = ctx.lot
-        netmap = NetMap(lot)
-        files = net_for(scenario)
+        netmap, files = network_of(scenario)
         dt = step_length(scenario, netmap)
         door = door_xy(netmap, ctx.costs.target_point)
         free_spots = draw_free_spots(lot, scenario.occupancy, seed)
@@ -179,7 +189,9 @@ class SumoBackend:
         with open_sumo(
             files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci, extra=extra
         ) as api:
-            bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting)
+            bg = Traffic(
+                api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting and netmap.twins
+            )
             world = SumoWorld(
                 api, netmap, scenario, bg, door, emission_class or DEFAULT_EMISSION_CLASS
             )

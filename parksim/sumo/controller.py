@@ -15,13 +15,14 @@ from contextlib import contextmanager
 from parksim.errors import InputError
 from parksim.scenario import Scenario
 from parksim.sumo.netgen import NetFiles, NetMap
+from parksim.sumo.user_net import UserNetFiles, UserNetMap
 
 
 class SumoUnavailable(InputError):
     """SUMO cannot be started as asked (e.g. the GUI without a display): bad input to the CLI."""
 
 
-def step_length(scenario: Scenario, netmap: NetMap) -> float:
+def step_length(scenario: Scenario, netmap: NetMap | UserNetMap) -> float:
     """The scenario's step, halved until the shortest edge is at least 2 x speed x step long,
     so that the ego can never skip a whole edge between two steps (SUMO_NOTES gotcha 2)."""
     dt = scenario.traffic.step_length
@@ -33,7 +34,7 @@ def step_length(scenario: Scenario, netmap: NetMap) -> float:
 
 @contextmanager
 def open_sumo(
-    files: NetFiles,
+    files: NetFiles | UserNetFiles,
     dt: float,
     seed: int,
     gui: bool = False,

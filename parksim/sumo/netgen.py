@@ -144,6 +144,23 @@ class NetMap:
     """
 
     lot: Lot
+    twins = True  # two parking areas per spot, one per heading
+    entrance_edge = "entrance"
+    leave_edge = "leave"
+    exit_edges = (EXIT_LINK, "leave")  # the ways out through the gate
+
+    def to_sumo(self, point: tuple[float, float]) -> tuple[float, float]:
+        """A lot point in SUMO coordinates (the same scale as the nodes; y points up)."""
+        sx, sy = self.scale
+        return (point[0] * sx, -point[1] * sy)
+
+    def passed(self, prev: str, nid: str) -> tuple[str, ...]:
+        """Nodes passed between two arrivals without an edge of their own: none on a grid."""
+        return ()
+
+    def area_for(self, spot_id: str, edge: str) -> str:
+        """The spot's area beside ``edge`` (the one of its heading)."""
+        return f"{spot_id}.{edge.rsplit('.', 1)[1]}"
 
     # --- geometry ---------------------------------------------------------------------
     @cached_property

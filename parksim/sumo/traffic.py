@@ -29,6 +29,7 @@ import numpy as np
 from parksim.scenario import TrafficSettings
 from parksim.streams import TRAFFIC_STREAM
 from parksim.sumo.netgen import NetMap
+from parksim.sumo.user_net import UserNetMap
 
 FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
 BG_TYPE = "bg"
@@ -57,7 +58,7 @@ class Traffic:
     """Owns every background car; the searching vehicles are named to each step's calls."""
 
     api: Any  # libsumo or traci: the same API
-    netmap: NetMap
+    netmap: NetMap | UserNetMap
     settings: TrafficSettings
     seed: int
     door_xy: tuple[float, float]
@@ -131,7 +132,10 @@ class Traffic:
             vid = self._new_id("p")
             edge = self._edge_of(area)
             self.api.vehicle.add(
-                vid, self._route_id(self._path(edge, "leave")), typeID=BG_TYPE, departPos="stop"
+                vid,
+                self._route_id(self._path(edge, self.netmap.leave_edge)),
+                typeID=BG_TYPE,
+                departPos="stop",
             )
             self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
             self._stay_of[vid] = max(remaining, 1.0)
@@ -258,8 +262,8 @@ class Traffic:
         if spot is None:
             self.turned_away += 1
             return
-        area, path = self._nearest_area("entrance", spot)
-        route = path + self._path(path[-1], "leave")[1:]
+        area, path = self._nearest_area(self.netmap.entrance_edge, spot)
+        route = path + self._path(path[-1], self.netmap.leave_edge)[1:]
         vid = self._new_id("a")
         self.api.vehicle.add(vid, self._route_id(route), typeID=BG_TYPE)
         self.api.vehicle.setParkingAreaStop(vid, area, duration=stay)
@@ -283,8 +287,8 @@ class Traffic:
         if not on_net:
             self._remove(vid)
             if spot is not None:  # insert it again with the new target
-                area, path = self._nearest_area("entrance", spot)
-                route = path + self._path(path[-1], "leave")[1:]
+                area, path = self._nearest_area(self.netmap.entrance_edge, spot)
+                route = path + self._path(path[-1], self.netmap.leave_edge)[1:]
                 veh.add(vid, self._route_id(route), typeID=BG_TYPE)
                 veh.setParkingAreaStop(vid, area, duration=self._stay_of.get(vid, 1.0))
                 self.claims[spot] = vid
@@ -294,7 +298,7 @@ class Traffic:
             if spot is None:
                 if veh.getStops(vid):
                     veh.replaceStop(vid, 0, "")
-                veh.changeTarget(vid, "leave")
+                veh.changeTarget(vid, self.netmap.leave_edge)
                 return
             area = self._all_areas[spot][0]
             best = None
@@ -331,7 +335,10 @@ class Traffic:
         sid = self._new_id("s")
         edge = self._edge_of(twin)
         self.api.vehicle.add(
-            sid, self._route_id(self._path(edge, "leave")), typeID=SHADOW_TYPE, departPos="stop"
+            sid,
+            self._route_id(self._path(edge, self.netmap.leave_edge)),
+            typeID=SHADOW_TYPE,
+            departPos="stop",
         )
         self.api.vehicle.setParkingAreaStop(sid, twin, duration=FROZEN_STAY_S)
         self.shadows[spot] = sid

@@ -1,0 +1,133 @@
+"""Lots read from SUMO networks: the reader's graph, bad networks, and graph/SUMO parity.
+
+The networks are drawn by hand (:mod:`tests.sumo.handmade`: an L, one-way aisles, two aisles
+joined in the middle) and imported from OpenStreetMap; every run is real SUMO.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from parksim.episode import run_episode
+from parksim.lot.sumo_net import ENTRANCE, NetworkError, read_sumo_lot
+from parksim.scenario import load_scenario
+from tests.sumo import handmade
+
+pytestmark = pytest.mark.sumo
+
+ROOT = Path(__file__).resolve().parents[2]
+STRATEGIES = ["guarded", "secure", "expected", "prudent", "meek", "oracle"]
+
+
+@pytest.fixture(scope="module")
+def specs(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("handmade")
+    return {name: handmade.build(name, folder / name) for name in handmade.LOTS}
+
+
+@pytest.fixture(scope="module")
+def osm_spec(tmp_path_factory):
+    from parksim.cli import main
+    from parksim.lot.sumo_net import spec_of
+
+    out = tmp_path_factory.mktemp("osm")
+    name = "helsinki_27558514"
+    assert main(["import-osm", str(ROOT / "scenarios/osm" / f"{name}.osm"), "--out", str(out)]) == 0
+    import tomllib
+
+    net = tomllib.loads((out / f"{name}.toml").read_text())["network"]
+    return spec_of(
+        net["net"], net["additional"], net["entrance"], net["exit"], net["door"], base=out
+    )
+
+
+def on(spec):
+    base = load_scenario(ROOT / "scenarios" / "default.toml")
+    return dataclasses.replace(base, network=spec)
+
+
+def test_the_reader_keeps_sumo_ids_and_the_network_rules(specs):
+    lot = read_sumo_lot(specs["joined"]).lot
+    # one aisle per parking edge and direction, named by its SUMO edge
+    assert sorted(a.name for a in lot.aisles) == sorted(handmade.JOINED_LOT["parking"])
+    assert all(not a.two_way for a in lot.aisles)
+    assert lot.n_spots == sum(handmade.JOINED_LOT["parking"].values())
+    assert {s.id.split("@")[1] for s in lot.spots} == {
+        f"pa_{e}_{k}" for e, n in handmade.JOINED_LOT["parking"].items() for k in range(n)
+    }
+    assert lot.next_nodes(None, ENTRANCE) == (":w1",)
+    # lanes without places are driven between junctions, never searched
+    assert "link" not in lot.nodes and (":m1", ":m2") in {
+        (a, b) for a, nbrs in lot.neighbors.items() for b in nbrs
+    }
+    # no U-turn: back along the link is not a move
+    assert ":m1" not in lot.next_nodes(":m1", ":m2")
+
+
+def test_lengths_are_the_lanes(specs):
+    import sumolib
+
+    sl = read_sumo_lot(specs["l_lot"])
+    net = sumolib.net.readNet(str(specs["l_lot"].net))
+    lot = sl.lot
+    # the two arms meet at a corner with no other way: one aisle of two lanes
+    assert [a.nodes for a in lot.aisles if a.ends[0] == ":a"] == [("south", "east")]
+    assert lot.edge_length("east", ":t") == pytest.approx(net.getEdge("east").getLength())
+    corner = net.getEdge("south").getLength() + lot.edge_length("south", "east")
+    assert lot.edge_length("south", "east") > net.getEdge("south").getLength()
+    assert corner > 0
+
+
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"entrance": "nowhere"}, "entrance 'nowhere' is not an edge"),
+        ({"exit": "nowhere"}, "exit 'nowhere' is not an edge"),
+        ({"additional": ()}, "no parking areas"),
+        ({"door": (5000.0, 0.0)}, "far outside the network's bounds"),
+        ({"entrance": "up_e"}, "carries parking areas"),
+    ],
+)
+def test_bad_networks_get_one_clear_line(specs, change, message):
+    spec = dataclasses.replace(specs["joined"], **change)
+    with pytest.raises(NetworkError, match=message) as err:
+        read_sumo_lot(spec)
+    assert "\n" not in str(err.value)
+
+
+def test_unreachable_parking_or_exit_is_refused(tmp_path):
+    spec = handmade.build("island", tmp_path, handmade.ISLAND_LOT)
+    with pytest.raises(NetworkError, match="parking unreachable from the entrance 'island'"):
+        read_sumo_lot(dataclasses.replace(spec, entrance="island"))
+    with pytest.raises(NetworkError, match="exit 'island' is unreachable from parking"):
+        read_sumo_lot(dataclasses.replace(spec, exit="island"))
+    assert read_sumo_lot(spec).lot.n_spots == handmade.LOTS["l_lot"]["parking"]["south"] + 12
+
+
+@pytest.mark.parametrize("lot_name", sorted(handmade.LOTS))
+@pytest.mark.parametrize("seed", [0, 1])
+def test_frozen_sumo_parks_where_the_graph_parks(specs, lot_name, seed):
+    scenario = on(specs[lot_name])
+    for strategy in STRATEGIES:
+        graph = run_episode(scenario, strategy, seed, "graph")
+        sumo = run_episode(scenario, strategy, seed, "sumo", traffic=False)
+        assert sumo.error == ""
+        assert graph.outcome == sumo.outcome == "parked", strategy
+        assert sumo.parked_node == graph.parked_node, strategy
+        assert sumo.path == graph.path, strategy
+        assert sumo.cost == pytest.approx(graph.cost)
+
+
+def test_the_imported_osm_lot_runs_alike_on_both_backends(osm_spec):
+    scenario = on(osm_spec)
+    for seed in (0, 1):
+        for strategy in STRATEGIES:
+            graph = run_episode(scenario, strategy, seed, "graph")
+            sumo = run_episode(scenario, strategy, seed, "sumo", traffic=False)
+            assert sumo.error == ""
+            assert (sumo.parked_node, sumo.path) == (graph.parked_node, graph.path), strategy
+        reroute = run_episode(scenario, "sumo-reroute", seed, "sumo", traffic=False)
+        assert reroute.error == "" and reroute.outcome == "parked"
