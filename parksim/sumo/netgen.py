@@ -537,7 +537,8 @@ def _scenario_folders(
 def build_all(
     scenarios_dir: str | Path = SCENARIOS_DIR, out_root: str | Path = NETS_DIR
 ) -> list[NetFiles]:
-    """Regenerate the network of every scenario in ``scenarios_dir`` under ``out_root``.
+    """Regenerate the network of every scenario in ``scenarios_dir`` under ``out_root``
+    (a scenario naming its own ``[network]`` has nothing to generate).
 
     Each net is built in a temporary folder inside ``out_root`` and renamed into place, so a
     failed build leaves the old net; nothing outside ``out_root`` is touched.
@@ -546,6 +547,8 @@ def build_all(
 
     built = []
     for scenario, target in _scenario_folders(scenarios_dir, out_root):
+        if scenario.network is not None:
+            continue
         staging = Path(tempfile.mkdtemp(prefix=f".{scenario.name}.building-", dir=out_root))
         staging.chmod(0o755)  # mkdtemp's folders are private; a net folder is not
         try:

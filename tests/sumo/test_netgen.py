@@ -14,7 +14,9 @@ from parksim.sumo.netgen import NETS_DIR, SCENARIOS_DIR, NetFiles, NetMap, build
 
 pytestmark = pytest.mark.sumo
 
-SCENARIO_NAMES = sorted(p.stem for p in SCENARIOS_DIR.glob("*.toml"))
+SCENARIO_NAMES = sorted(
+    p.stem for p in SCENARIOS_DIR.glob("*.toml") if "[network]" not in p.read_text()
+)  # the generated grids (a [network] scenario brings its own net)
 
 
 def committed(name: str) -> NetFiles:
@@ -23,7 +25,8 @@ def committed(name: str) -> NetFiles:
 
 def test_committed_nets_are_current(tmp_path: Path):
     built = build_all(SCENARIOS_DIR, tmp_path)
-    assert sorted(f.name for f in built) == sorted(p.name for p in NETS_DIR.iterdir() if p.is_dir())
+    generated = [p.name for p in NETS_DIR.iterdir() if p.is_dir() and p.name in SCENARIO_NAMES]
+    assert sorted(f.name for f in built) == sorted(generated)
     for files in built:
         for fresh in files.all():
             old = NETS_DIR / files.name / fresh.name

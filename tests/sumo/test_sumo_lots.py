@@ -131,3 +131,56 @@ def test_the_imported_osm_lot_runs_alike_on_both_backends(osm_spec):
             assert (sumo.parked_node, sumo.path) == (graph.parked_node, graph.path), strategy
         reroute = run_episode(scenario, "sumo-reroute", seed, "sumo", traffic=False)
         assert reroute.error == "" and reroute.outcome == "parked"
+
+
+def test_the_shipped_real_lot_runs_on_both_backends(capsys):
+    from parksim.cli import main
+
+    scenario = ROOT / "scenarios" / "helsinki.toml"
+    for backend in ("graph", "sumo"):
+        assert main(["run", str(scenario), "--backend", backend, "--seed", "31", "--json"]) == 0
+    assert load_scenario(scenario).lot().n_spots == 43
+
+
+def _write(tmp_path: Path, spec, **change) -> Path:
+    network = {
+        "net": str(spec.net),
+        "additional": [str(a) for a in spec.additional],
+        "entrance": spec.entrance,
+        "exit": spec.exit,
+        "door": list(spec.door),
+    } | change
+    lines = ["[network]"]
+    for key, value in network.items():
+        text = f'"{value}"' if isinstance(value, str) else str(value).replace("'", '"')
+        lines.append(f"{key} = {text}")
+    path = tmp_path / "lot.toml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"exit": "nowhere"}, "exit 'nowhere' is not an edge"),
+        ({"door": [9000.0, 9000.0]}, "far outside"),
+        ({"additional": []}, "no parking areas"),
+        ({"net": "missing.net.xml"}, "does not exist"),
+    ],
+)
+def test_a_bad_network_scenario_is_one_line_and_exit_2(tmp_path, specs, capsys, change, message):
+    from parksim.cli import main
+
+    path = _write(tmp_path, specs["joined"], **change)
+    assert main(["run", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err and "Traceback" not in err
+
+
+def test_a_scenario_with_a_layout_and_a_network_is_refused(tmp_path, specs, capsys):
+    from parksim.cli import main
+
+    path = _write(tmp_path, specs["joined"])
+    path.write_text(path.read_text() + "[layout]\nrows = 2\ncolumns = 4\n")
+    assert main(["run", str(path)]) == 2
+    assert "either a [layout] or a [network]" in capsys.readouterr().err
