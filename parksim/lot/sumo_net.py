@@ -245,9 +245,9 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
     # chains of parking edges: each leads only into the next, which only it enters
     follows: dict[str, str] = {}
     for eid in parking:
-        nxt = succ(eid)
-        if len(nxt) == 1 and nxt[0] in places and preds[nxt[0]] == [eid] and nxt[0] != eid:
-            follows[eid] = nxt[0]
+        ahead = succ(eid)
+        if len(ahead) == 1 and ahead[0] in places and preds[ahead[0]] == [eid] and ahead[0] != eid:
+            follows[eid] = ahead[0]
     heads = [e for e in parking if e not in set(follows.values())]
     chains: list[list[str]] = []
     chained: set[str] = set()
