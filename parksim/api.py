@@ -158,9 +158,9 @@ def check_sumo_options(scenario: Any, options: dict[str, Any]) -> None:
     """Ask SUMO once, on the scenario's net, whether it accepts the further options."""
     outputs = options.get("sumo_output")
     if outputs is not None and outputs.extra_args:
-        from parksim.sumo.netgen import net_for
+        from parksim.sumo.backend import network_of
 
-        outputs.check(net_for(scenario).net)
+        outputs.check(network_of(scenario)[1].net)
 
 
 def execute(

@@ -102,8 +102,7 @@ def export_episode(
     unless ``copy_net`` is False: then only the demand and the ``.sumocfg`` are written, beside
     a net already there, as ``parksim build-nets`` does for ``sumo_nets/``)."""
     from parksim.episode import run_episode
-    from parksim.sumo.backend import DEFAULT_EMISSION_CLASS
-    from parksim.sumo.netgen import net_for
+    from parksim.sumo.backend import DEFAULT_EMISSION_CLASS, network_of
 
     folder = Path(out)
     if copy_net and folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
@@ -125,25 +124,31 @@ def export_episode(
         }
     # the episode ended when the search did (after the last car that came in before it)
     end = max([*departs.values(), departs.get("ego", 0.0) + record.search_time_s, 0.0])
-    files = net_for(scenario)
+    files = network_of(scenario)[1]
+    additional = str(files.additional).split(",")
+    if len(additional) != 1:
+        raise InputError(
+            f"{scenario.source}: network: an export copies one additional file, got"
+            f" {len(additional)}; merge its parkingArea files into one"
+        )
     folder.mkdir(parents=True, exist_ok=True)
     stem = scenario.name
     if not copy_net:
         return Export(folder, write_config(scenario, folder, seed, end, routes), record, count)
     shutil.copyfile(files.net, folder / f"{stem}.net.xml")
-    shutil.copyfile(files.additional, folder / f"{stem}.add.xml")
+    shutil.copyfile(additional[0], folder / f"{stem}.add.xml")
     shutil.copyfile(files.rerouter, folder / f"{stem}.rerouter.add.xml")
     return Export(folder, write_config(scenario, folder, seed, end, routes), record, count)
 
 
 def write_config(scenario: Scenario, folder: Path, seed: int, end: float, routes: str) -> Path:
     """The demand file and the ``.sumocfg`` that runs it on the folder's net."""
+    from parksim.sumo.backend import network_of
     from parksim.sumo.controller import step_length
-    from parksim.sumo.netgen import NetMap
 
     stem = scenario.name
     (folder / f"{stem}.rou.xml").write_text(routes, encoding="utf-8")
-    dt = step_length(scenario, NetMap(scenario.lot()))
+    dt = step_length(scenario, network_of(scenario)[0])
     config = folder / f"{stem}.sumocfg"
     additional = [f"{stem}.add.xml", f"{stem}.rerouter.add.xml"]
     config.write_text(sumocfg(stem, additional, dt, seed, end + AFTER_THE_END_S), encoding="utf-8")
