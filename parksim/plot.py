@@ -81,7 +81,7 @@ def plot_network_episode(
 ) -> Path:
     """A lot read from a SUMO network, drawn in its own coordinates (y up): every lane the car
     may drive, each place where the network puts it, and the path along the lanes driven."""
-    from parksim.scenario import sumo_lot_for
+    from parksim.scenario.model import sumo_lot_for
 
     assert scenario.network is not None
     source = sumo_lot_for(scenario.network)

@@ -148,6 +148,8 @@ def check_sumo_speed(scenario: Scenario) -> None:
     """
     from parksim.sumo.netgen import NetMap
 
+    if scenario.network is not None:  # a network's lanes: the car books the places still ahead
+        return
     segment = NetMap(scenario.lot()).segment_length
     fastest = math.sqrt(2 * SUMO_DECEL * segment)
     speed = scenario.episode.speed_mps

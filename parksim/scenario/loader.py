@@ -8,10 +8,11 @@ from pathlib import Path
 from typing import Any
 
 from parksim.costs import CostSettings, build_costs
+from parksim.lot.sumo_net import NetworkError, NetworkSpec, spec_of
 from parksim.planners import PlannerSettings, strategy_names
 from parksim.safety import UnsafeInput, check_name, decode_text, load_toml
 from parksim.scenario.domain import check_traffic, resolve_layout, resolve_occupancy
-from parksim.scenario.model import Scenario, lot_for
+from parksim.scenario.model import Scenario, lot_for, sumo_lot_for
 from parksim.scenario.schema import SCHEMA, ScenarioError, fail, read_section
 from parksim.scenario.seeds import parse_seeds
 from parksim.scenario.settings import EpisodeSettings, SweepSpec, TrafficSettings
@@ -22,16 +23,26 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
     if not isinstance(data, Mapping):
         raise ScenarioError(f"{source}: expected a table of sections, got {type(data).__name__}")
     top = read_section(source, data, "")
-    if "layout" not in data:
+    network = None
+    if "network" in data:
+        if "layout" in data:
+            raise ScenarioError(
+                f"{source}: expected either a [layout] or a [network] table, got both"
+            )
+        network = _network(source, read_section(source, data, "network"))
+    elif "layout" not in data:
         raise ScenarioError(
             f"{source}: layout: expected a [layout] table (with rows and columns), got nothing"
             " (the table is missing)"
         )
+    skipped = {"", "layout" if network is not None else "network"}
     for name in SCHEMA:
-        if name:
+        if name not in skipped:
             read_section(source, data, name)  # unknown keys and types, before anything is built
-    layout = resolve_layout(source, read_section(source, data, "layout"))
-    lot = lot_for(layout)
+    layout = resolve_layout(
+        source, read_section(source, data, "layout") if network is None else NO_LAYOUT
+    )
+    lot = lot_for(layout) if network is None else sumo_lot_for(network).lot
     costs_raw = read_section(source, data, "costs")
     points = dict(layout.points)
     if costs_raw["target"] != "door" and costs_raw["target"] not in points:
@@ -68,6 +79,11 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
     check_traffic(source, traffic, lot)
     if not digest:
         digest = hashlib.sha256(repr(sorted(_flatten(data))).encode()).hexdigest()
+    if network is not None:  # the lot is in the network's files: their content is the scenario's
+        files = hashlib.sha256(digest.encode())
+        for path in (network.net, *network.additional):
+            files.update(path.read_bytes())
+        digest = files.hexdigest()
     if top["name"] is not None:  # it becomes a folder name (sumo_nets/NAME): a plain name
         try:
             check_name(top["name"])
@@ -93,7 +109,30 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
         digest=digest,
         description=top["description"],
         raw=data,
+        network=network,
     )
+
+
+# A network scenario's ``layout`` field: unused, so that every scenario has one
+NO_LAYOUT: dict[str, Any] = {k: v.default for k, v in SCHEMA["layout"].items()} | {
+    "rows": 1,
+    "columns": 3,
+}
+
+
+def _network(source: str, raw: dict[str, Any]) -> NetworkSpec:
+    """The declared SUMO network, its paths relative to the scenario file, read once here so
+    that a bad network is one line at load time."""
+    door = raw["door"]
+    if len(door) != 2:
+        raise fail(source, "network", "door", "[x, y]", door)
+    base = Path(source).parent if source not in ("<inline>", "<test>") else Path(".")
+    spec = spec_of(raw["net"], raw["additional"], raw["entrance"], raw["exit"], door, base=base)
+    try:
+        sumo_lot_for(spec)
+    except NetworkError as err:
+        raise ScenarioError(f"{source}: network: {err}") from None
+    return spec
 
 
 def _flatten(data: Any, prefix: str = "") -> list[tuple[str, str]]:

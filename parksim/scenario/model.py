@@ -9,6 +9,7 @@ from typing import Any
 
 from parksim.costs import CostModel, CostSettings, build_costs
 from parksim.lot import Layout, Lot, build_lot
+from parksim.lot.sumo_net import NetworkSpec, SumoLot, read_sumo_lot
 from parksim.planners import SOLVERS, PlannerSettings
 from parksim.planners.base import PlanContext
 from parksim.scenario.schema import ScenarioError
@@ -30,8 +31,11 @@ class Scenario:
     digest: str  # sha256 of the scenario's content, recorded with every result
     description: str = ""
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False)
+    network: NetworkSpec | None = None  # a SUMO network instead of the layout's rectangle
 
     def lot(self) -> Lot:
+        if self.network is not None:
+            return sumo_lot_for(self.network).lot
         return lot_for(self.layout)
 
     def context(self, solver: str | None = None) -> PlanContext:
@@ -43,6 +47,12 @@ class Scenario:
         """The same scenario with a random occupancy of the given occupied fraction."""
         spec = OccupancySpec(mode="random", free_fraction=round(1.0 - occupied_fraction, 12))
         return replace(self, occupancy=spec)
+
+
+@lru_cache(maxsize=64)
+def sumo_lot_for(spec: NetworkSpec) -> SumoLot:
+    """One lot per declared network (read once per process)."""
+    return read_sumo_lot(spec)
 
 
 @lru_cache(maxsize=256)

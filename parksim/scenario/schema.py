@@ -16,7 +16,13 @@ from parksim.errors import InputError
 from parksim.knobs import Knob, check, knobs_of
 from parksim.lot import Layout
 from parksim.planners import PlannerSettings, strategy_names
-from parksim.scenario.settings import EpisodeSettings, OccupancySpec, SweepSpec, TrafficSettings
+from parksim.scenario.settings import (
+    EpisodeSettings,
+    NetworkSettings,
+    OccupancySpec,
+    SweepSpec,
+    TrafficSettings,
+)
 
 
 class ScenarioError(InputError):
@@ -37,6 +43,7 @@ STRATEGY = Knob("str", "guarded", "Default strategy.", choices=strategy_names())
 SCHEMA: dict[str, dict[str, Knob]] = {
     "": TOP_LEVEL,
     "layout": knobs_of(Layout),
+    "network": knobs_of(NetworkSettings),
     "costs": knobs_of(CostSettings),
     "occupancy": knobs_of(OccupancySpec),
     "planner": {"strategy": STRATEGY, **knobs_of(PlannerSettings)},

@@ -180,3 +180,23 @@ class SweepSpec:
     )
     backend: str = knob("str", "graph", "graph or sumo.", choices=("graph", "sumo"))
     workers: int = knob("int", 1, "Local worker processes.", minimum=1, maximum=MAX_WORKERS)
+
+
+@dataclass(frozen=True)
+class NetworkSettings:
+    """A SUMO network instead of a ``[layout]`` (read by :mod:`parksim.lot.sumo_net`)."""
+
+    net: str = knob(
+        "str", None, "A SUMO network (.net.xml), relative to the scenario file.", required=True
+    )
+    entrance: str = knob("str", None, "The edge on which searching cars arrive.", required=True)
+    exit: str = knob("str", None, "The edge on which they leave.", required=True)
+    door: tuple[float, ...] = knob(
+        "list[float]", None, "The destination [x, y], in network coordinates.", required=True
+    )
+    additional: tuple[str, ...] = knob(
+        "list[str]",
+        [],
+        "Files holding its parkingArea elements, relative to the scenario.",
+        field_default=(),
+    )

@@ -49,7 +49,7 @@ def network_of(scenario: Scenario) -> tuple[NetMap | UserNetMap, Any]:
     """The map and the files of the scenario's SUMO network: generated from its layout, or
     the network it names."""
     if scenario.network is not None:
-        from parksim.scenario import sumo_lot_for
+        from parksim.scenario.model import sumo_lot_for
 
         netmap = UserNetMap(sumo_lot_for(scenario.network))
         netmap.check_runnable()
