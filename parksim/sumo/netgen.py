@@ -144,6 +144,23 @@ class NetMap:
     """
 
     lot: Lot
+    twins = True  # two parking areas per spot, one per heading
+    entrance_edge = "entrance"
+    leave_edge = "leave"
+    exit_edges = (EXIT_LINK, "leave")  # the ways out through the gate
+
+    def to_sumo(self, point: tuple[float, float]) -> tuple[float, float]:
+        """A lot point in SUMO coordinates (the same scale as the nodes; y points up)."""
+        sx, sy = self.scale
+        return (point[0] * sx, -point[1] * sy)
+
+    def passed(self, prev: str, nid: str) -> tuple[str, ...]:
+        """Nodes passed between two arrivals without an edge of their own: none on a grid."""
+        return ()
+
+    def area_for(self, spot_id: str, edge: str) -> str:
+        """The spot's area beside ``edge`` (the one of its heading)."""
+        return f"{spot_id}.{edge.rsplit('.', 1)[1]}"
 
     # --- geometry ---------------------------------------------------------------------
     @cached_property
@@ -520,7 +537,8 @@ def _scenario_folders(
 def build_all(
     scenarios_dir: str | Path = SCENARIOS_DIR, out_root: str | Path = NETS_DIR
 ) -> list[NetFiles]:
-    """Regenerate the network of every scenario in ``scenarios_dir`` under ``out_root``.
+    """Regenerate the network of every scenario in ``scenarios_dir`` under ``out_root``
+    (a scenario naming its own ``[network]`` has nothing to generate).
 
     Each net is built in a temporary folder inside ``out_root`` and renamed into place, so a
     failed build leaves the old net; nothing outside ``out_root`` is touched.
@@ -529,6 +547,8 @@ def build_all(
 
     built = []
     for scenario, target in _scenario_folders(scenarios_dir, out_root):
+        if scenario.network is not None:
+            continue
         staging = Path(tempfile.mkdtemp(prefix=f".{scenario.name}.building-", dir=out_root))
         staging.chmod(0o755)  # mkdtemp's folders are private; a net folder is not
         try:
