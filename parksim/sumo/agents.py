@@ -191,7 +191,7 @@ class SumoAgent:
         x, y = veh.getPosition(vid)
         self.log.walk_m = math.dist((x, y), self.world.door_xy)
         if self.park_duration < PARK_DURATION_S:  # it leaves by the gate after its stay
-            veh.changeTarget(vid, EXIT_EDGES[-1])
+            veh.changeTarget(vid, self.netmap.leave_edge)
 
     def finish_timeout(self, elapsed: float) -> None:
         self.log.finish("timeout", elapsed, self.driven())
