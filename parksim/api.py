@@ -49,12 +49,16 @@ def run(
     seed: int = 0,
     backend: str = "graph",
     solver: str | None = None,
+    decisions: str | Path | None = None,
+    overwrite: bool = False,
     **options: Any,
 ) -> EpisodeResult:
     """One episode of one searching vehicle: its record (:class:`parksim.record.EpisodeResult`).
 
     ``scenario`` is a path or a loaded scenario; ``strategy`` defaults to the scenario's.
-    ``options`` go to the backend (e.g. ``gui=True``, ``sumo_output=...`` on SUMO).
+    ``decisions``: write the per-decision log there (:mod:`parksim.decisions`; CSV, or Parquet
+    for ``.parquet``), refusing an existing file unless ``overwrite``. ``options`` go to the
+    backend (e.g. ``gui=True``, ``sumo_output=...`` on SUMO).
     """
     from parksim.episode import run_episode
     from parksim.planners import strategy as strategy_spec
@@ -66,7 +70,32 @@ def run(
     name = strategy or loaded.strategy
     where = "strategy" if strategy else f"{loaded.source}: planner.strategy"
     strategy_spec(name, backend, where)
-    return run_episode(loaded, name, seed, backend, solver, **options)
+    if decisions is None:
+        return run_episode(loaded, name, seed, backend, solver, **options)
+    from parksim.decisions import DecisionLog, check_path
+
+    out = check_path(decisions, overwrite)
+    log = DecisionLog(seed, name)
+    if backend == "graph":
+        options["on_decision"] = _both(options.get("on_decision"), log.graph_hook())
+    else:
+        for hook, fn in log.sumo_hooks().items():
+            options[hook] = _both(options.get(hook), fn)
+    record = run_episode(loaded, name, seed, backend, solver, **options)
+    log.write(out)
+    return record
+
+
+def _both(first: Any, second: Any) -> Any:
+    """A hook calling ``first`` (if any) then ``second``."""
+    if first is None:
+        return second
+
+    def hook(*args: Any) -> None:
+        first(*args)
+        second(*args)
+
+    return hook
 
 
 def _source_path(scenario: Any) -> Path:

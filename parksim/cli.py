@@ -133,6 +133,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.trace:
         options["on_decision"] = _tracer(args, scenario)
     options.update(_run_sumo_outputs(args, scenario))
+    if args.decisions is not None:
+        from parksim.decisions import check_path
+
+        check_path(args.decisions, args.overwrite)  # before the episode runs
+        options.update(decisions=args.decisions, overwrite=args.overwrite)
     try:
         record = run(scenario, args.strategy, args.seed, args.backend, args.solver, **options)
     except ActionSpaceTooLarge as err:
@@ -191,6 +196,14 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
         "--trace", action="store_true", help="print every decision with its worst-case values"
     )
     run.add_argument("--plot", metavar="FILE.png", help="draw the lot, the path and the spot")
+    run.add_argument(
+        "--decisions",
+        metavar="FILE",
+        help="write one row per decision (CSV, or Parquet for .parquet with pyarrow)",
+    )
+    run.add_argument(
+        "--overwrite", action="store_true", help="--decisions: replace an existing file"
+    )
     from parksim.commands.sweep import add_sumo_output_flags
 
     add_sumo_output_flags(run, "into --sumo-output-dir")

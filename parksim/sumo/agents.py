@@ -27,7 +27,7 @@ from parksim.episodes.backend import Searcher, limits_of
 from parksim.episodes.decide import timed_decide
 from parksim.episodes.search import SearchLog
 from parksim.knowledge import Knowledge
-from parksim.planners import Planner, observe_truth, strategy
+from parksim.planners import Decision, Planner, observe_truth, strategy
 
 if TYPE_CHECKING:
     from parksim.sumo.backend import SumoWorld
@@ -40,6 +40,7 @@ DECISION_LIMIT = 1000  # decisions at one instant without a move: only a liveloc
 
 DecisionHook = Callable[["SumoAgent", Knowledge], None]
 BookedHook = Callable[["SumoAgent", str], None]
+DecidedHook = Callable[["SumoAgent", Knowledge, Decision], None]
 
 
 class SumoAgent:
@@ -62,6 +63,7 @@ class SumoAgent:
         # called at every decision, after sensing (sumo-reroute: at every node it enters)
         self.on_decision = on_decision
         self.on_booked = on_booked  # called when a stop is booked
+        self.on_decided: DecidedHook | None = None  # called with each planner decision
         self.target: str | None = None  # the spot booked
         self.target_area: str | None = None
         self._act = self._at_gate
@@ -219,6 +221,8 @@ class PlannerAgent(SumoAgent):
         for _ in range(DECISION_LIMIT):
             self.decision_hook(knowledge)
             decision = timed_decide(self.planner, knowledge, self.rng, log.times)
+            if self.on_decided is not None:
+                self.on_decided(self, knowledge, decision)
             log.approximate |= decision.approximate
             if decision.park:
                 if self.book(knowledge.here, edge):

@@ -24,6 +24,7 @@ from parksim.sumo.agents import (
     ENTRANCE_EDGE,
     SETTLE_LIMIT_S,
     BookedHook,
+    DecidedHook,
     DecisionHook,
     PlannerAgent,
     RerouteAgent,
@@ -146,6 +147,7 @@ class SumoBackend:
         gui: bool = False,
         on_decision: DecisionHook | None = None,
         on_booked: BookedHook | None = None,
+        on_decided: DecidedHook | None = None,
         traffic: bool = True,
         use_traci: bool = False,
         emission_class: str | None = None,
@@ -156,7 +158,8 @@ class SumoBackend:
         ``gui=True`` watches the run in sumo-gui (traci; needs a display), ``use_traci=True``
         runs headless SUMO through traci instead of libsumo (same results, slower).
         ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
-        decision and booking (for tests and instrumentation); ``agent.world`` is the running
+        decision and booking (for tests and instrumentation), ``on_decided(agent, knowledge,
+        decision)`` with each planner decision (the decision log); ``agent.world`` is the running
         simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default
         :data:`DEFAULT_EMISSION_CLASS`). ``sumo_output``: SUMO's own outputs of the episode
         and further SUMO options (:mod:`parksim.sumo.outputs`).
@@ -195,6 +198,8 @@ class SumoBackend:
                 agents.append(
                     PlannerAgent(world, searcher, make, searcher.rng(seed), on_decision, on_booked)
                 )
+            for agent in agents:
+                agent.on_decided = on_decided
             world.join(agents)
             try:  # set-up errors too become error records; open_sumo closes SUMO either way
                 bg.define_types(scenario.episode.speed_mps)

@@ -1,0 +1,168 @@
+"""The per-decision log of an episode: one row per decision, for analysis (``--decisions``).
+
+Each row says when and where a searching vehicle decided, what it had sensed there, the
+counter it read, the worst-case value of each direction (JSON in one column), and what it
+chose. On the graph backend and for SUMO's planner-driven vehicles the hook sees the planner's
+decision; a ``sumo-reroute`` vehicle has no planner, so its rows name the parking area SUMO's
+rerouter is heading for. Written as CSV, or as Parquet (``.parquet``) when pyarrow is installed.
+"""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from parksim.errors import InputError
+from parksim.knowledge import Knowledge
+from parksim.planners import Decision
+
+COLUMNS = (
+    "seed",
+    "vehicle",
+    "strategy",
+    "decision",
+    "time_s",
+    "node",
+    "sensed_free",
+    "counter",
+    "values",
+    "park_cost",
+    "choice",
+    "approximate",
+)
+
+
+@dataclass(frozen=True)
+class DecisionRow:
+    """One decision of one searching vehicle."""
+
+    seed: int
+    vehicle: str
+    strategy: str
+    decision: int  # 1 for the vehicle's first decision
+    time_s: float  # search seconds when what it decided on was sensed
+    node: str
+    sensed_free: int  # free spots it sensed at ``node``
+    counter: int
+    values: str  # JSON: direction -> worst-case value ("inf" where unbounded)
+    park_cost: float
+    choice: str  # "park", the next node, "lap" (a lap done), or "area <id>" (sumo-reroute)
+    approximate: bool
+
+
+def _number(v: float | None) -> float | str | None:
+    if v is None:
+        return None
+    return v if math.isfinite(v) else "inf"
+
+
+def choice_of(decision: Decision) -> str:
+    if decision.park:
+        return "park"
+    return decision.next if decision.next is not None else "lap"
+
+
+def check_path(path: str | Path, overwrite: bool = False) -> Path:
+    """The log's path, refused before any episode runs if it cannot be written as asked."""
+    out = Path(path)
+    if out.suffix == ".parquet" and importlib.util.find_spec("pyarrow") is None:
+        raise InputError(f"{out}: writing Parquet needs pyarrow (pip install pyarrow); use .csv")
+    if out.exists() and not overwrite:
+        raise InputError(f"{out}: exists; remove it, choose another file or pass --overwrite")
+    if out.is_dir():
+        raise InputError(f"{out}: is a folder, expected a file")
+    if not out.parent.is_dir():
+        raise InputError(f"{out.parent}: no such folder for the decision log")
+    return out
+
+
+class DecisionLog:
+    """Collects the rows of one episode through the backends' decision hooks."""
+
+    def __init__(self, seed: int, strategy: str) -> None:
+        self.seed, self.strategy = seed, strategy
+        self.rows: list[DecisionRow] = []
+        self._count: dict[str, int] = {}
+
+    def add(
+        self,
+        vehicle: str,
+        strategy: str,
+        knowledge: Knowledge,
+        decision: Decision | None,
+        choice: str | None = None,
+    ) -> None:
+        index = self._count.get(vehicle, 0) + 1
+        self._count[vehicle] = index
+        values = {} if decision is None else {k: _number(v) for k, v in decision.values.items()}
+        park_cost = decision.park_cost if decision is not None else None
+        self.rows.append(
+            DecisionRow(
+                seed=self.seed,
+                vehicle=vehicle,
+                strategy=strategy,
+                decision=index,
+                time_s=float(knowledge.seen_at.get(knowledge.here, 0.0)),
+                node=knowledge.here,
+                sensed_free=knowledge.free_here(),
+                counter=knowledge.counter,
+                values=json.dumps(values, sort_keys=True),
+                park_cost=math.nan if park_cost is None else float(park_cost),
+                choice=choice if choice is not None else choice_of(decision),  # type: ignore[arg-type]
+                approximate=bool(decision.approximate) if decision is not None else False,
+            )
+        )
+
+    # --- the hooks, per backend ----------------------------------------------------------
+    def graph_hook(self):
+        """``on_decision(knowledge, decision)`` of the graph backend (one searcher)."""
+
+        def hook(knowledge: Knowledge, decision: Decision) -> None:
+            self.add("ego", self.strategy, knowledge, decision)
+
+        return hook
+
+    def sumo_hooks(self) -> dict[str, Any]:
+        """``on_decided`` (planner-driven vehicles) and ``on_decision`` (sumo-reroute)."""
+
+        def decided(agent, knowledge: Knowledge, decision: Decision) -> None:
+            self.add(agent.vehicle, agent.log.strategy, knowledge, decision)
+
+        def sensed(agent, knowledge: Knowledge) -> None:
+            if hasattr(agent, "planner"):
+                return  # a planner's decision is logged by ``decided``
+            self.add(agent.vehicle, agent.log.strategy, knowledge, None, _rerouter_target(agent))
+
+        return {"on_decided": decided, "on_decision": sensed}
+
+    # --- the file ------------------------------------------------------------------------
+    def write(self, path: str | Path) -> Path:
+        out = Path(path)
+        rows = [asdict(r) for r in self.rows]
+        if out.suffix == ".parquet":
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            table = pa.Table.from_pylist(rows) if rows else pa.table({c: [] for c in COLUMNS})
+            pq.write_table(table, out)
+            return out
+        with out.open("w", newline="") as fh:
+            writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+            writer.writeheader()
+            writer.writerows(rows)
+        return out
+
+
+def _rerouter_target(agent) -> str:
+    """The parking area SUMO is heading the vehicle for, as ``area <id>``."""
+    try:
+        stops = agent.api.vehicle.getStops(agent.vehicle, 1)
+    except Exception:  # noqa: BLE001 - a vehicle SUMO has taken off the net has no stops
+        stops = ()
+    area = stops[0].stoppingPlaceID if stops else (agent.target_area or "")
+    return f"area {area}"
