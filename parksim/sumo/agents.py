@@ -28,6 +28,7 @@ from parksim.episodes.decide import timed_decide
 from parksim.episodes.search import SearchLog
 from parksim.knowledge import Knowledge
 from parksim.planners import Decision, Planner, observe_truth, strategy
+from parksim.sumo import reroute
 
 if TYPE_CHECKING:
     from parksim.sumo.backend import SumoWorld
@@ -356,6 +357,7 @@ class RerouteAgent(SumoAgent):
 
     def begin(self) -> None:
         veh, vid = self.api.vehicle, self.vehicle
+        reroute.apply(self.api, vid, getattr(self.world.scenario, "reroute", None))  # the [reroute] tuning
         veh.setRoute(vid, list(self._first_route))
         veh.setParkingAreaStop(vid, self._first_area, duration=PARK_DURATION_S)
         self.target_area = self._first_area

@@ -11,15 +11,18 @@ occupancy when the vehicle enters (:mod:`parksim.episodes.recorder`).
 
 from __future__ import annotations
 
+import tempfile
 from collections.abc import Sequence
+from contextlib import ExitStack
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 from parksim.episodes.backend import EpisodeRun, Searcher, drive
 from parksim.occupancy import draw_free_spots
 from parksim.planners import make_planner
 from parksim.scenario import Scenario
-from parksim.sumo import sumo_version
+from parksim.sumo import reroute, sumo_version
 from parksim.sumo.agents import (
     ENTRANCE_EDGE,
     SETTLE_LIMIT_S,
@@ -31,7 +34,7 @@ from parksim.sumo.agents import (
     SumoAgent,
 )
 from parksim.sumo.controller import open_sumo, step_length
-from parksim.sumo.netgen import NetMap, net_for
+from parksim.sumo.netgen import NetMap, net_for, rerouter_xml
 from parksim.sumo.outputs import SumoOutputs, episode_label
 from parksim.sumo.traffic import Traffic, sumo_errors
 
@@ -135,6 +138,17 @@ class SumoWorld:
         self.api.vehicle.setSpeedFactor(vehicle, 1.0)
 
 
+def tuned_rerouter(scenario: Scenario, netmap: NetMap, stack: ExitStack) -> bool | Path:
+    """The rerouter file of a ``sumo-reroute`` run: the net's own (True), or one written for
+    this run (in a folder removed with it) when the scenario makes the areas visible."""
+    if not reroute.visible(getattr(scenario, "reroute", None)):
+        return True
+    folder = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="parksim-rerouter-")))
+    path = folder / "visible.rerouter.add.xml"
+    path.write_text(rerouter_xml(netmap, visible=True), encoding="utf-8")
+    return path
+
+
 class SumoBackend:
     name = "sumo"
 
@@ -179,9 +193,13 @@ class SumoBackend:
         if sumo_output is not None:
             sumo_output.folder.mkdir(parents=True, exist_ok=True)
             extra = sumo_output.args(episode_label(scenario, [s.strategy for s in searchers], seed))
-        with open_sumo(
-            files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci, extra=extra
-        ) as api:
+        with ExitStack() as stack:
+            rerouter = tuned_rerouter(scenario, netmap, stack) if rerouting else False
+            api = stack.enter_context(
+                open_sumo(
+                    files, dt, seed, gui=gui, rerouter=rerouter, use_traci=use_traci, extra=extra
+                )
+            )
             bg = Traffic(api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting)
             world = SumoWorld(
                 api, netmap, scenario, bg, door, emission_class or DEFAULT_EMISSION_CLASS

@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from pathlib import Path
 
 from parksim.errors import InputError
 from parksim.scenario import Scenario
@@ -37,14 +38,16 @@ def open_sumo(
     dt: float,
     seed: int,
     gui: bool = False,
-    rerouter: bool = False,
+    rerouter: bool | Path = False,
     use_traci: bool = False,
     extra: Sequence[str] = (),
 ) -> Iterator[object]:
     """Start SUMO on a generated net; yields the API module: libsumo, or traci (over a socket)
     for sumo-gui or when ``use_traci`` asks for it; the rest of the code does not care which.
-    ``extra``: further SUMO options, after parksim's own (outputs, ``--sumo-args``)."""
-    additional = str(files.additional) + (f",{files.rerouter}" if rerouter else "")
+    ``extra``: further SUMO options, after parksim's own (outputs, ``--sumo-args``).
+    ``rerouter``: load the net's rerouter (True) or the one at that path (a tuned run)."""
+    chosen = rerouter if isinstance(rerouter, Path) else files.rerouter
+    additional = str(files.additional) + (f",{chosen}" if rerouter else "")
     args = [
         "-n",
         str(files.net),

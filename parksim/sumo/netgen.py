@@ -387,7 +387,9 @@ def _parking_areas(netmap: NetMap, net_path: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _rerouter(netmap: NetMap) -> str:
+def rerouter_xml(netmap: NetMap, visible: bool = False) -> str:
+    """The rerouter of the ``sumo-reroute`` baseline over every area; ``visible``: its
+    occupancy is known from anywhere (a sign), not only once the vehicle is on its edge."""
     edges = " ".join(netmap.node_edges)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
@@ -396,7 +398,9 @@ def _rerouter(netmap: NetMap) -> str:
         '        <interval begin="0" end="1e9">',
     ]
     for area in netmap.all_areas:
-        lines.append(f'            <parkingAreaReroute id="{area}" visible="false"/>')
+        lines.append(
+            f'            <parkingAreaReroute id="{area}" visible="{str(visible).lower()}"/>'
+        )
     lines += ["        </interval>", "    </rerouter>", "</additional>"]
     return "\n".join(lines) + "\n"
 
@@ -446,7 +450,7 @@ def build_net(lot: Lot, directory: str | Path, name: str) -> NetFiles:
         raise RuntimeError(f"netconvert failed for {name}: {done.stderr.strip()}")
     _strip_header(files.net)
     files.additional.write_text(_parking_areas(netmap, files.net), encoding="utf-8")
-    files.rerouter.write_text(_rerouter(netmap), encoding="utf-8")
+    files.rerouter.write_text(rerouter_xml(netmap), encoding="utf-8")
     files.config.write_text(_config(files), encoding="utf-8")
     key = _layout_key(lot) | {"digest": layout_digest(lot)}
     files.manifest.write_text(json.dumps(key, indent=2, sort_keys=True) + "\n", encoding="utf-8")

@@ -1,7 +1,8 @@
 """Background traffic in the SUMO lot (SPEC section 6).
 
 The lot is pre-filled to the episode's occupancy (the spots :func:`draw_free_spots` leaves
-taken, parked with ``departPos="stop"``), then cars arrive (Poisson), each *claims* a free spot
+taken, parked with ``departPos="stop"``), then cars arrive (Poisson, at a rate that may vary by
+hour: :mod:`parksim.arrivals`), each *claims* a free spot
 (uniformly, or weighted ``exp(-walk / door_scale_m)`` toward the door), parks for a time drawn
 from the declared distribution and leaves by the gate. A claim is exclusive among background
 cars, so no two of them head for one spot; when a spot is taken under a car's nose (a searcher got
@@ -26,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from parksim.arrivals import is_frozen, next_arrival
 from parksim.scenario import TrafficSettings
 from parksim.streams import TRAFFIC_STREAM
 from parksim.sumo.netgen import NetMap
@@ -98,7 +100,7 @@ class Traffic:
     # --- set-up -----------------------------------------------------------------------
     @property
     def frozen(self) -> bool:
-        return self.settings.arrivals_per_hour <= 0
+        return is_frozen(self.settings.arrivals_per_hour)
 
     def define_types(self, speed: float) -> None:
         vt = self.api.vehicletype
@@ -201,11 +203,7 @@ class Traffic:
         return f"{prefix}{self._count}"
 
     def _schedule_next(self, after: float) -> None:
-        rate = self.settings.arrivals_per_hour
-        if rate <= 0:
-            self._next_arrival = math.inf
-            return
-        self._next_arrival = after + float(self._clock.exponential(3600.0 / rate))
+        self._next_arrival = next_arrival(self.settings.arrivals_per_hour, after, self._clock)
 
     def _edge_of(self, area: str) -> str:
         return self.netmap.lane_of_area(area).rsplit("_", 1)[0]

@@ -1,0 +1,88 @@
+"""Arrivals that vary by hour: the Poisson clock of a rate profile (:mod:`parksim.arrivals`)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from parksim.arrivals import expected_between, next_arrival, profile_problem, rate_at
+
+MORNING = ((0.0, 30.0), (1800.0, 240.0), (3600.0, 90.0), (5400.0, 0.0), (6300.0, 60.0))
+INTERVALS = (0.0, 900.0, 1800.0, 2700.0, 3600.0, 4500.0, 5400.0, 6300.0, 7200.0)
+
+
+def _arrivals(rate, seed: int, until: float) -> list[float]:
+    clock = np.random.default_rng([seed, 7, 0])
+    times, t = [], 0.0
+    while True:
+        t = next_arrival(rate, t, clock)
+        if t >= until:
+            return times
+        times.append(t)
+
+
+def test_a_constant_rate_draws_what_the_exponential_clock_draws():
+    for seed in range(5):
+        clock = np.random.default_rng([seed, 7, 0])
+        t, expected = 0.0, []
+        for _ in range(50):
+            t = t + float(clock.exponential(3600.0 / 120.0))
+            expected.append(t)
+        assert _arrivals(120.0, seed, expected[-1] + 1e-9) == expected
+        assert _arrivals(((0.0, 120.0),), seed, expected[-1] + 1e-9) == expected
+
+
+def test_counts_per_interval_follow_the_profile():
+    """Totals over 400 fixed seeds per 15-minute interval: Pearson's chi-square against the
+    integrated rate (Poisson counts), and none in the interval whose rate is 0."""
+    runs = 400
+    counts = np.zeros(len(INTERVALS) - 1)
+    for seed in range(runs):
+        counts += np.histogram(_arrivals(MORNING, seed, INTERVALS[-1]), bins=INTERVALS)[0]
+    expected = np.array(
+        [
+            runs * expected_between(MORNING, a, b)
+            for a, b in zip(INTERVALS[:-1], INTERVALS[1:], strict=True)
+        ]
+    )
+    assert counts[6] == 0 and expected[6] == 0  # 5400-6300 s: rate 0
+    live = expected > 0
+    chi2 = float(np.sum((counts[live] - expected[live]) ** 2 / expected[live]))
+    assert stats.chi2.sf(chi2, int(live.sum())) > 0.001, (counts, expected)
+    # and the peak really is a peak: 8 times the early rate, far beyond the noise
+    assert counts[2] / counts[0] == pytest.approx(8.0, rel=0.15)
+
+
+def test_gaps_within_a_segment_are_exponential():
+    gaps = []
+    for seed in range(200):
+        times = [t for t in _arrivals(MORNING, seed, 3600.0) if t >= 1800.0]
+        gaps += list(np.diff(times))
+    result = stats.kstest(gaps, "expon", args=(0, 3600.0 / 240.0))
+    assert result.pvalue > 0.001
+
+
+def test_a_profile_ending_at_zero_stops_the_clock():
+    clock = np.random.default_rng(0)
+    assert next_arrival(((0.0, 60.0), (600.0, 0.0)), 600.0, clock) == math.inf
+    assert next_arrival(0.0, 0.0, clock) == math.inf
+    assert rate_at(MORNING, 1799.0) == 30.0 and rate_at(MORNING, 1800.0) == 240.0
+
+
+@pytest.mark.parametrize(
+    "pairs, words",
+    [
+        ([], "at least one"),
+        ([[60, 10]], "start at 0"),
+        ([[0, 10], [0, 20]], "increase"),
+        ([[0, -1]], ">= 0"),
+        ([[0, 10, 3]], "pair"),
+        ([[0, "x"]], "finite number"),
+    ],
+)
+def test_bad_profiles_are_named(pairs, words):
+    problem = profile_problem(pairs)
+    assert problem is not None and words in problem
