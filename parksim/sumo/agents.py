@@ -357,7 +357,8 @@ class RerouteAgent(SumoAgent):
 
     def begin(self) -> None:
         veh, vid = self.api.vehicle, self.vehicle
-        reroute.apply(self.api, vid, getattr(self.world.scenario, "reroute", None))  # the [reroute] tuning
+        # the [reroute] tuning, once the scenario declares it (SUMO's defaults until then)
+        reroute.apply(self.api, vid, getattr(self.world.scenario, "reroute", None))
         veh.setRoute(vid, list(self._first_route))
         veh.setParkingAreaStop(vid, self._first_area, duration=PARK_DURATION_S)
         self.target_area = self._first_area
