@@ -27,7 +27,8 @@ from parksim.episodes.backend import Searcher, limits_of
 from parksim.episodes.decide import timed_decide
 from parksim.episodes.search import SearchLog
 from parksim.knowledge import Knowledge
-from parksim.planners import Planner, observe_truth, strategy
+from parksim.planners import Decision, Planner, observe_truth, strategy
+from parksim.sumo import reroute
 
 if TYPE_CHECKING:
     from parksim.sumo.backend import SumoWorld
@@ -38,6 +39,7 @@ DECISION_LIMIT = 1000  # decisions at one instant without a move: only a liveloc
 
 DecisionHook = Callable[["SumoAgent", Knowledge], None]
 BookedHook = Callable[["SumoAgent", str], None]
+DecidedHook = Callable[["SumoAgent", Knowledge, Decision], None]
 
 
 class SumoAgent:
@@ -61,6 +63,7 @@ class SumoAgent:
         # called at every decision, after sensing (sumo-reroute: at every node it enters)
         self.on_decision = on_decision
         self.on_booked = on_booked  # called when a stop is booked
+        self.on_decided: DecidedHook | None = None  # called with each planner decision
         self.target: str | None = None  # the spot booked
         self.target_area: str | None = None
         # a population's searcher arrives at its time and leaves after its stay
@@ -246,6 +249,8 @@ class PlannerAgent(SumoAgent):
         for _ in range(DECISION_LIMIT):
             self.decision_hook(knowledge)
             decision = timed_decide(self.planner, knowledge, self.rng, log.times)
+            if self.on_decided is not None:
+                self.on_decided(self, knowledge, decision)
             log.approximate |= decision.approximate
             if decision.park:
                 if self.book(knowledge.here, edge):
@@ -385,6 +390,8 @@ class RerouteAgent(SumoAgent):
 
     def begin(self) -> None:
         veh, vid = self.api.vehicle, self.vehicle
+        # the [reroute] tuning, once the scenario declares it (SUMO's defaults until then)
+        reroute.apply(self.api, vid, getattr(self.world.scenario, "reroute", None))
         veh.setRoute(vid, list(self._first_route))
         veh.setParkingAreaStop(vid, self._first_area, duration=self.park_duration)
         self.target_area = self._first_area

@@ -11,8 +11,11 @@ occupancy when the vehicle enters (:mod:`parksim.episodes.recorder`).
 
 from __future__ import annotations
 
+import tempfile
 from collections.abc import Sequence
+from contextlib import ExitStack
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 from parksim.crowd.timeline import Timeline, lot_state
@@ -20,17 +23,18 @@ from parksim.episodes.backend import EpisodeRun, Searcher, drive
 from parksim.occupancy import draw_free_spots
 from parksim.planners import make_planner
 from parksim.scenario import Scenario
-from parksim.sumo import sumo_version
+from parksim.sumo import reroute, sumo_version
 from parksim.sumo.agents import (
     SETTLE_LIMIT_S,
     BookedHook,
+    DecidedHook,
     DecisionHook,
     PlannerAgent,
     RerouteAgent,
     SumoAgent,
 )
 from parksim.sumo.controller import open_sumo, step_length
-from parksim.sumo.netgen import NetMap, net_for
+from parksim.sumo.netgen import NetMap, net_for, rerouter_xml
 from parksim.sumo.outputs import SumoOutputs, episode_label
 from parksim.sumo.traffic import Traffic, sumo_errors
 from parksim.sumo.user_net import UserNetMap, user_net_files
@@ -177,6 +181,17 @@ class SumoWorld:
         self.api.vehicle.setSpeedFactor(vehicle, 1.0)
 
 
+def tuned_rerouter(scenario: Scenario, netmap: NetMap, stack: ExitStack) -> bool | Path:
+    """The rerouter file of a ``sumo-reroute`` run: the net's own (True), or one written for
+    this run (in a folder removed with it) when the scenario makes the areas visible."""
+    if not reroute.visible(getattr(scenario, "reroute", None)):
+        return True
+    folder = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="parksim-rerouter-")))
+    path = folder / "visible.rerouter.add.xml"
+    path.write_text(rerouter_xml(netmap, visible=True), encoding="utf-8")
+    return path
+
+
 class SumoBackend:
     name = "sumo"
 
@@ -189,6 +204,7 @@ class SumoBackend:
         gui: bool = False,
         on_decision: DecisionHook | None = None,
         on_booked: BookedHook | None = None,
+        on_decided: DecidedHook | None = None,
         traffic: bool = True,
         use_traci: bool = False,
         emission_class: str | None = None,
@@ -202,7 +218,8 @@ class SumoBackend:
         ``population=True``: the searchers arrive at their times (seconds after the warm-up),
         leave after their stays, and the lot's timeline is sampled.
         ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
-        decision and booking (for tests and instrumentation); ``agent.world`` is the running
+        decision and booking (for tests and instrumentation), ``on_decided(agent, knowledge,
+        decision)`` with each planner decision (the decision log); ``agent.world`` is the running
         simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default
         :data:`DEFAULT_EMISSION_CLASS`). ``sumo_output``: SUMO's own outputs of the episode
         and further SUMO options (:mod:`parksim.sumo.outputs`).
@@ -223,9 +240,13 @@ class SumoBackend:
             extra += sumo_output.args(
                 episode_label(scenario, [s.strategy for s in searchers], seed)
             )
-        with open_sumo(
-            files, dt, seed, gui=gui, rerouter=rerouting, use_traci=use_traci, extra=extra
-        ) as api:
+        with ExitStack() as stack:
+            rerouter = tuned_rerouter(scenario, netmap, stack) if rerouting else False
+            api = stack.enter_context(
+                open_sumo(
+                    files, dt, seed, gui=gui, rerouter=rerouter, use_traci=use_traci, extra=extra
+                )
+            )
             bg = Traffic(
                 api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting and netmap.twins
             )
@@ -244,6 +265,8 @@ class SumoBackend:
                 agents.append(
                     PlannerAgent(world, searcher, make, searcher.rng(seed), on_decision, on_booked)
                 )
+            for agent in agents:
+                agent.on_decided = on_decided
             world.join(agents)
             timeline = Timeline(lot.n_spots)
             try:  # set-up errors too become error records; open_sumo closes SUMO either way
