@@ -60,6 +60,18 @@ class Knowledge:
         seen_at[self.here] = time
         return replace(self, seen=_frozen(seen), seen_at=_frozen(seen_at))
 
+    def glimpse(self, free_ahead: Mapping[str, int], time: float = 0.0) -> Knowledge:
+        """Record the free spots sensed at nodes ahead, not driven yet (range or aisle sensing).
+
+        Only visited nodes count in ``n_a``/``n_u``, so these entries change nothing for a
+        strategy that does not read them; arriving at such a node senses it again.
+        """
+        if not free_ahead:
+            return self
+        seen = {**self.seen, **free_ahead}
+        seen_at = {**self.seen_at, **{n: time for n in free_ahead}}
+        return replace(self, seen=_frozen(seen), seen_at=_frozen(seen_at))
+
     def new_lap(self) -> Knowledge:
         return replace(self, lap_start=len(self.path) - 1)
 

@@ -38,6 +38,9 @@ class EpisodeResult:
     solver: str = column("", lambda f: f.solver, "the solver, for strategies that take one")
     seed: int = column(0, lambda f: f.seed)
     occupancy: float = column(math.nan, lambda f: f.occupancy, "occupied fraction at entry")
+    information: str = column(
+        "exact", lambda f: f.scenario.information.level, "what the searcher is told (a level)"
+    )
     n_spots: int = column(0, lambda f: f.lot.n_spots)
     free_at_entry: int = column(0, lambda f: f.log.free_at_entry)
     outcome: str = column("", lambda f: f.log.outcome, " / ".join(OUTCOMES))

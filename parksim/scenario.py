@@ -18,6 +18,7 @@ from typing import Any
 
 from parksim.costs import RUNNING_TERMS, TERMINAL_TERMS, CostModel, CostSettings, build_costs
 from parksim.errors import InputError
+from parksim.information import InformationSettings
 from parksim.lot import CORNERS, Layout, LayoutError, Lot, build_lot, corner_node
 from parksim.lot.grid import NODE_ID as _NODE
 from parksim.lot.grid import ROW_KEY as _ROW
@@ -306,6 +307,7 @@ class Scenario:
     digest: str  # sha256 of the scenario's content, recorded with every result
     description: str = ""
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False)
+    information: InformationSettings = InformationSettings()  # the searchers' view
 
     def lot(self) -> Lot:
         return _lot_for(self.layout)
@@ -313,7 +315,13 @@ class Scenario:
     def context(self, solver: str | None = None) -> PlanContext:
         lot = self.lot()
         settings = self.planner if solver is None else _replace_solver(self.planner, solver)
-        return PlanContext(lot, _costs_for(lot, self.costs), settings)
+        return PlanContext(lot, _costs_for(lot, self.costs), settings, self.information)
+
+    def with_information(self, information: InformationSettings) -> Scenario:
+        """The same scenario, the searchers told what ``information`` says."""
+        from dataclasses import replace
+
+        return replace(self, information=information)
 
     def with_occupancy(self, occupied_fraction: float) -> Scenario:
         """The same scenario with a random occupancy of the given occupied fraction."""

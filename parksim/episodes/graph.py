@@ -21,6 +21,7 @@ from parksim.episodes.backend import (
 )
 from parksim.episodes.decide import timed_decide
 from parksim.episodes.search import SearchLog
+from parksim.information import CounterReader, information_rng, sensed_ahead
 from parksim.knowledge import Knowledge
 from parksim.occupancy import draw_free_spots, free_per_node
 from parksim.planners import Decision, PlanContext, Planner, make_planner
@@ -71,8 +72,11 @@ class GraphAgent:
         planner: Planner,
         rng: np.random.Generator,
         on_decision: DecisionHook | None = None,
+        reader: CounterReader | None = None,
     ) -> None:
         self.world, self.ctx, self.planner, self.rng = world, ctx, planner, rng
+        self.information = scenario.information
+        self.reader = reader or CounterReader(self.information, ctx.lot.n_spots, rng)
         self.on_decision = on_decision
         self.vehicle = searcher.vehicle
         self.lot = ctx.lot
@@ -82,7 +86,7 @@ class GraphAgent:
         counter = world.counter()
         self.log.free_at_entry = counter
         self.log.free_nodes_at_entry = world.free_nodes()
-        self.knowledge = Knowledge.at_entrance(counter)
+        self.knowledge = Knowledge.at_entrance(self.reader.read(counter, 0.0))
         self.arrived = True  # the entrance: the first node where it decides
         self.driven = 0.0  # metres from the entrance, for the time stamps of what it senses
 
@@ -113,9 +117,8 @@ class GraphAgent:
                 )
             if self.world.free_here(knowledge.here) <= 0:  # another searcher parked there
                 log.replans += 1
-                self.knowledge = knowledge.sense_again(0, self.driven / self.speed).with_counter(
-                    self.world.counter()
-                )
+                knowledge = knowledge.sense_again(0, self.driven / self.speed)
+                self.knowledge = knowledge.with_counter(self._reading(knowledge))
                 return
             self.world.take(knowledge.here)
             log.parked_node = knowledge.here
@@ -135,12 +138,21 @@ class GraphAgent:
         self.driven += self.lot.edge_length(knowledge.here, decision.next)
         log.path.append(decision.next)
         self.arrived = True
-        self.knowledge = knowledge.arrive(
-            decision.next,
-            self.world.free_here(decision.next),
-            self.world.counter(),
-            self.driven / self.speed,
-        )
+        self.knowledge = self._sense(knowledge, decision.next)
+
+    def _reading(self, knowledge: Knowledge) -> int:
+        """The counter as this searcher's information model shows it now."""
+        now = self.driven / self.speed
+        return self.reader.read(self.world.counter(), now, knowledge.free_seen_in_lap())
+
+    def _sense(self, knowledge: Knowledge, node: str) -> Knowledge:
+        """Arrive at ``node``: sense it and what the sensing model shows ahead; read the counter."""
+        now = self.driven / self.speed
+        here = knowledge.here
+        knowledge = knowledge.arrive(node, self.world.free_here(node), knowledge.counter, now)
+        ahead = sensed_ahead(self.lot, here, node, self.information)
+        knowledge = knowledge.glimpse({n: self.world.free_here(n) for n in ahead}, now)
+        return knowledge.with_counter(self._reading(knowledge))
 
 
 class GraphBackend:
@@ -163,8 +175,11 @@ class GraphBackend:
         agents = []
         for searcher in searchers:
             planner = make_planner(searcher.strategy, ctx, free_nodes=set(world.free_at))
+            reader = CounterReader(
+                scenario.information, ctx.lot.n_spots, information_rng(seed, searcher.index)
+            )
             agent = GraphAgent(
-                world, ctx, scenario, searcher, planner, searcher.rng(seed), on_decision
+                world, ctx, scenario, searcher, planner, searcher.rng(seed), on_decision, reader
             )
             agents.append(agent)
         drive(world, agents)

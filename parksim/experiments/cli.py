@@ -27,6 +27,7 @@ def _plan(args: argparse.Namespace):
             scheduler=args.scheduler,
             solver=args.solver,
             batch_size=args.batch,
+            information=args.information,
         )
     except PlanError as err:
         raise BadInput(str(err)) from None
@@ -161,6 +162,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     sweep.add_argument("--strategies", help="comma-separated, e.g. guarded,prudent,oracle")
     sweep.add_argument("--seeds", help="a count N (0..N-1), A..B (inclusive), or a,b,c")
     sweep.add_argument("--occupancy", help="occupied fractions, e.g. 0.6,0.8,0.95")
+    sweep.add_argument(
+        "--information",
+        metavar="LEVELS",
+        help="information levels, e.g. exact,off,noisy:5,delayed:60,biased:10,range:2,aisle",
+    )
     sweep.add_argument("--backend", choices=BACKENDS)
     sweep.add_argument("--workers", type=int, help="local worker processes")
     sweep.add_argument(

@@ -19,6 +19,7 @@ from typing import Any, NamedTuple
 
 from parksim.episode import BACKENDS
 from parksim.errors import InputError
+from parksim.information import DEFAULT_LEVEL, InformationError, parse_levels
 from parksim.planners import SOLVERS, UnknownStrategy, check_solver, row_solver, strategy
 from parksim.scenario import Scenario, load_scenario, parse_seeds
 
@@ -33,12 +34,14 @@ class EpisodeKey(NamedTuple):
     seed: int
     backend: str
     solver: str
+    information: str = DEFAULT_LEVEL
 
 
 class EpisodeTask(NamedTuple):
     strategy: str
     occupancy: float
     seed: int
+    information: str = DEFAULT_LEVEL  # the level the searcher is told (parksim.information)
 
 
 def occupancy_key(value: float | str) -> float:
@@ -71,12 +74,14 @@ class SweepPlan:
     # further options every episode's backend gets (e.g. SUMO's outputs): they change what is
     # written beside the rows, never the rows
     options: Mapping[str, Any] = field(default_factory=dict)
+    information: tuple[str, ...] = (DEFAULT_LEVEL,)  # information levels (their names)
 
     def tasks(self) -> list[EpisodeTask]:
         """Every episode, strategy-major: the order the final CSV is sorted in."""
         return [
-            EpisodeTask(s, occ, seed)
+            EpisodeTask(s, occ, seed, info)
             for s in self.strategies
+            for info in self.information
             for occ in self.occupancies
             for seed in self.seeds
         ]
@@ -88,6 +93,7 @@ class SweepPlan:
             int(task.seed),
             self.backend,
             key_solver(task.strategy, self.solver),
+            task.information,
         )
 
     @property
@@ -98,9 +104,13 @@ class SweepPlan:
         where = (
             f"Dask scheduler {self.scheduler}" if self.scheduler else f"{self.workers} worker(s)"
         )
+        levels = (
+            f" x {len(self.information)} information levels" if len(self.information) > 1 else ""
+        )
         return (
-            f"{self.scenario.name}: {len(self.strategies)} strategies x {len(self.occupancies)}"
-            f" occupancies x {len(self.seeds)} seeds = {len(self.tasks())} episodes on the"
+            f"{self.scenario.name}: {len(self.strategies)} strategies{levels} x"
+            f" {len(self.occupancies)} occupancies x {len(self.seeds)} seeds ="
+            f" {len(self.tasks())} episodes on the"
             f" {self.backend} backend (solver {self.solver}), {where}"
         )
 
@@ -160,6 +170,7 @@ def plan_sweep(
     solver: str | None = None,
     batch_size: int | None = None,
     options: Mapping[str, Any] | None = None,
+    information: str | None = None,
 ) -> SweepPlan:
     """The scenario's ``[sweep]`` section, each setting overridden when given."""
     scenario = load_scenario(scenario_path)
@@ -194,6 +205,13 @@ def plan_sweep(
         occ = (realised_occupancy(scenario),)
     else:
         occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
+    if information is None:
+        levels: tuple[str, ...] = (scenario.information.level,)
+    else:
+        try:
+            levels = tuple(s.level for s in parse_levels(information))
+        except InformationError as err:
+            raise PlanError(str(err)) from None
     if solver is not None:
         check_solver(solver)
     workers = spec.workers if workers is None else workers
@@ -216,6 +234,7 @@ def plan_sweep(
         batch_size=batch_size,
         own_occupancy=own,
         options=dict(options or {}),
+        information=levels,
     )
 
 

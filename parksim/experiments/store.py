@@ -28,6 +28,7 @@ STRING_COLUMNS = (
     "backend",
     "strategy",
     "solver",
+    "information",
     "outcome",
     "parked_node",
     "error",
@@ -117,6 +118,7 @@ def line_key(fields: Sequence[str]) -> EpisodeKey:
         int(fields[_I["seed"]]),
         fields[_I["backend"]],
         fields[_I["solver"]],
+        fields[_I["information"]],
     )
 
 
@@ -164,7 +166,8 @@ def check_results(path: str | Path, data: bytes) -> list[list[str]]:
             raise ResultsError(f"{where}: occupancy {fields[_I['occupancy']]!r} is not finite")
         if key in seen:
             raise ResultsError(
-                f"{where}: episode {key.strategy}/occupancy {key.occupancy:g}/seed {key.seed}"
+                f"{where}: episode {key.strategy}/{key.information}/occupancy"
+                f" {key.occupancy:g}/seed {key.seed}"
                 f" again (first on line {seen[key]})"
             )
         seen[key] = number
@@ -365,6 +368,7 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
             k.strategy,
             k.backend,
             k.solver,
+            k.information,
             k.occupancy,
             k.seed,
         )

@@ -3,7 +3,10 @@
 Intervals: Student-t intervals for means (``mean +- t(0.975, n-1) * sd / sqrt(n)``); the share
 parked uses the Wilson score interval (a t-interval on a 0/1 share collapses at 0% and 100%).
 The paired difference of cost against prudent is the t-interval of the per-seed differences
-(same scenario, occupancy and seed; both episodes parked).
+(same scenario, information level, occupancy and seed; both episodes parked). The paired
+difference against bayes (``cost_vs_bayes``) pairs every row with bayes told the paper's
+information (level ``exact``) on the same occupancy and seed: what a strategy, with what it is
+told, loses against the best car with an exact counter and adjacent sensing.
 
 Which episodes count: error rows are left out of everything (and counted). cost, regret and
 walk_m exist for parked episodes only; drive_m, search_time_s and the emissions (co2_g, fuel_g:
@@ -23,7 +26,9 @@ from parksim.experiments.store import ResultsError, read_results
 
 BASELINE = "prudent"
 METRICS = ("cost", "regret", "drive_m", "walk_m", "search_time_s", "co2_g", "fuel_g")
-GROUP = ["backend", "strategy", "solver", "occupancy"]
+GROUP = ["backend", "strategy", "solver", "information", "occupancy"]
+BAYES = "bayes"
+EXACT_LEVEL = "exact"
 LEVEL = 0.95
 
 
@@ -55,18 +60,25 @@ def wilson_interval(successes: int, n: int) -> tuple[float, float, float]:
 
 
 def summarise(frame: pd.DataFrame) -> pd.DataFrame:
-    """One row per (backend, strategy, solver, occupancy), in the order strategies appear."""
+    """One row per (backend, strategy, solver, information, occupancy), in the order strategies
+    (and levels) appear."""
     order = list(dict.fromkeys(frame["strategy"]))
+    levels = list(dict.fromkeys(frame["information"]))
     ran = frame[frame["outcome"] != "error"]
     parked = ran[ran["outcome"] == "parked"]
-    baseline = parked[parked["strategy"] == BASELINE].set_index(["backend", "occupancy", "seed"])
+    pair = ["backend", "information", "occupancy", "seed"]
+    baseline = parked[parked["strategy"] == BASELINE].set_index(pair)
+    bayes = parked[(parked["strategy"] == BAYES) & (parked["information"] == EXACT_LEVEL)]
+    bayes_cost = bayes.set_index(["backend", "occupancy", "seed"])["cost"]
     out = []
-    for (backend, strategy, solver, occupancy), group in frame.groupby(GROUP, sort=False):
+    groups = frame.groupby(GROUP, sort=False)
+    for (backend, strategy, solver, information, occupancy), group in groups:
         ok = group[group["outcome"] != "error"]
         row = dict(
             backend=backend,
             strategy=strategy,
             solver=solver,
+            information=information,
             occupancy=occupancy,
             episodes=len(group),
             errors=int((group["outcome"] == "error").sum()),
@@ -77,7 +89,7 @@ def summarise(frame: pd.DataFrame) -> pd.DataFrame:
             source = ok[ok["outcome"] == "parked"] if metric in ("cost", "regret", "walk_m") else ok
             mean, lo, hi, n = t_interval(source[metric])
             row.update({f"{metric}_mean": mean, f"{metric}_lo": lo, f"{metric}_hi": hi})
-        mine = ok[ok["outcome"] == "parked"].set_index(["backend", "occupancy", "seed"])["cost"]
+        mine = ok[ok["outcome"] == "parked"].set_index(pair)["cost"]
         if strategy != BASELINE and not baseline.empty:
             diff = (mine - baseline["cost"]).dropna()
             mean, lo, hi, n = t_interval(diff)
@@ -86,13 +98,21 @@ def summarise(frame: pd.DataFrame) -> pd.DataFrame:
         else:
             mean, lo, hi, n = math.nan, math.nan, math.nan, 0
         row.update(cost_vs_prudent_mean=mean, cost_vs_prudent_lo=lo, cost_vs_prudent_hi=hi, pairs=n)
+        if bayes_cost.empty:
+            mean, lo, hi, n = math.nan, math.nan, math.nan, 0
+        else:
+            mine3 = mine.reset_index("information", drop=True)
+            mean, lo, hi, n = t_interval((mine3 - bayes_cost).dropna())
+        row.update(cost_vs_bayes_mean=mean, cost_vs_bayes_lo=lo, cost_vs_bayes_hi=hi)
         out.append(row)
     table = pd.DataFrame(out)
     if table.empty:
         return table
     table["_rank"] = table["strategy"].map({s: i for i, s in enumerate(order)})
-    table = table.sort_values(["backend", "_rank", "solver", "occupancy"], kind="stable")
-    return table.drop(columns="_rank").reset_index(drop=True)
+    table["_level"] = table["information"].map({s: i for i, s in enumerate(levels)})
+    by = ["backend", "_rank", "solver", "_level", "occupancy"]
+    table = table.sort_values(by, kind="stable")
+    return table.drop(columns=["_rank", "_level"]).reset_index(drop=True)
 
 
 def summary_path(results: str | Path) -> Path:
@@ -122,7 +142,7 @@ def format_table(table: pd.DataFrame) -> str:
     """The summary as text: mean ± half-width of the 95% interval."""
     if table.empty:
         return "(no episodes)"
-    several = {c: table[c].nunique() > 1 for c in ("backend", "solver")}
+    several = {c: table[c].nunique() > 1 for c in ("backend", "solver", "information")}
     heads = [
         "strategy",
         "occupancy",
@@ -142,6 +162,7 @@ def format_table(table: pd.DataFrame) -> str:
     for _, r in table.iterrows():
         name = r["strategy"] + (f" [{r['solver']}]" if several["solver"] and r["solver"] else "")
         name = (f"{r['backend']}:" if several["backend"] else "") + name
+        name += f" @{r['information']}" if several["information"] else ""
         parked = "-" if not math.isfinite(r["parked_share"]) else f"{100 * r['parked_share']:.0f}%"
         n = f"{r['episodes'] - r['errors']}" + (f" ({r['errors']} err)" if r["errors"] else "")
         lines.append(

@@ -20,6 +20,7 @@ from typing import Any
 from parksim import __version__
 from parksim.experiments.deadline import wall_clock_limit
 from parksim.experiments.plan import EpisodeTask, key_solver, occupancy_key
+from parksim.information import DEFAULT_LEVEL, parse_level
 from parksim.occupancy import free_spot_count
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario, parse_scenario
@@ -47,9 +48,15 @@ class BatchJob:
     options: Mapping[str, Any] = field(default_factory=dict)  # for the backend (SUMO outputs)
 
 
-def sized(scenario: Scenario, occupancy: float, own_occupancy: bool) -> Scenario:
-    """The scenario an episode runs: as declared, or with the swept occupied fraction."""
-    return scenario if own_occupancy else scenario.with_occupancy(occupancy)
+def sized(
+    scenario: Scenario, occupancy: float, own_occupancy: bool, information: str = DEFAULT_LEVEL
+) -> Scenario:
+    """The scenario an episode runs: as declared, or with the swept occupied fraction, and
+    the searchers told the swept information level (the scenario's own if it is that level)."""
+    out = scenario if own_occupancy else scenario.with_occupancy(occupancy)
+    if information != scenario.information.level:
+        out = out.with_information(parse_level(information))
+    return out
 
 
 def scenario_from_bytes(content: bytes, source: str) -> Scenario:
@@ -76,7 +83,7 @@ def error_result(
     own_occupancy: bool = False,
 ) -> EpisodeResult:
     """The row of an episode that did not reach an outcome."""
-    episode_scenario = sized(scenario, task.occupancy, own_occupancy)
+    episode_scenario = sized(scenario, task.occupancy, own_occupancy, task.information)
     lot = episode_scenario.lot()
     return EpisodeResult(
         scenario=scenario.name,
@@ -88,6 +95,7 @@ def error_result(
         outcome="error",
         solver=key_solver(task.strategy, solver),
         occupancy=occupancy_key(task.occupancy),
+        information=task.information,
         error=one_line(message),
         parksim_version=__version__,
         sumo_version=sumo_version() if backend == "sumo" else "",
@@ -113,7 +121,7 @@ def run_task(job: BatchJob, scenario: Scenario, task: EpisodeTask) -> dict:
     try:
         with wall_clock_limit(scenario.episode.wall_limit_s):
             result = episode_fn(
-                sized(scenario, task.occupancy, job.own_occupancy),
+                sized(scenario, task.occupancy, job.own_occupancy, task.information),
                 task.strategy,
                 int(task.seed),
                 job.backend,

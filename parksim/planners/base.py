@@ -17,6 +17,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from parksim.costs import CostModel
+from parksim.information import InformationSettings
 from parksim.knowledge import Knowledge
 from parksim.lot import Lot
 from parksim.routes import AisleGeometry, geometry
@@ -74,11 +75,13 @@ class Decision:
 
 @dataclass(frozen=True)
 class PlanContext:
-    """What every planner is built with: the lot, the costs and the settings."""
+    """What every planner is built with: the lot, the costs, the settings, and what the
+    searcher is told (a planner that models its information reads ``information``)."""
 
     lot: Lot
     costs: CostModel
     settings: PlannerSettings = PlannerSettings()
+    information: InformationSettings = InformationSettings()
 
     @property
     def geo(self) -> AisleGeometry:

@@ -243,10 +243,112 @@ class BayesTables:
         return out
 
 
+class SightTables(BayesTables):
+    """Aisle sensing: on entering an aisle the car sees every spot of it at once.
+
+    Arriving at an aisle's first node with ``f`` free among the ``U`` unseen spots reveals ``j``
+    free in the aisle's ``c`` spots (hypergeometric); they lie uniformly among the aisle's spots,
+    so the cheapest of them is the k-th cheapest spot with probability
+    ``C(c - k, j - 1) / C(c, j)``. The car then parks at the cheapest free spot or drives
+    through with ``f - j`` left, whichever costs less: nothing is left to learn in the aisle.
+    """
+
+    def aisle_value(self, row: int, side: str, driven: frozenset[int]) -> np.ndarray:
+        key = (row, side, driven)
+        found = self.entered.get(key)
+        if found is None:
+            conn = self.lot.connector(row, side)  # type: ignore[arg-type]
+            first = self._span(row, side)[0]
+            found = self.costs.w_running * self.costs.edge[(conn, first)]
+            found = found + self.revealed(row, side, driven)
+            self.entered[key] = found
+        return found
+
+    def run_along(self, span: list[str], start: int) -> list[float]:
+        """Running cost from ``span[start]`` to each node of ``span`` from there on."""
+        edge, out = self.costs.edge, [0.0]
+        for a, b in zip(span[start:], span[start + 1 :], strict=False):
+            out.append(out[-1] + edge[(a, b)])
+        return out
+
+    def through(self, span: list[str], start: int, exit_conn: str, after: frozenset[int]):
+        """Cost to go from ``span[start]`` on, driving through the aisle without parking."""
+        run = self.run_along(span, start)[-1] + self.costs.edge[(span[-1], exit_conn)]
+        return self.costs.w_running * run + self.connector_value(exit_conn, span[-1], after)
+
+    def revealed(self, row: int, side: str, driven: frozenset[int]) -> np.ndarray:
+        """Expected cost to go on arriving at the aisle's first node, the whole aisle seen."""
+        lot, costs = self.lot, self.costs
+        span = self._span(row, side)
+        exit_conn = lot.connector(row, "R" if side == "L" else "L")  # type: ignore[arg-type]
+        through = self.through(span, 0, exit_conn, driven | {row})
+        run = self.run_along(span, 0)
+        spots = sorted(
+            costs.w_running * run[i] + costs.park_cost(node)
+            for i, node in enumerate(span)
+            for _ in range(lot.capacity(node))
+        )
+        c = len(spots)
+        if c == 0:
+            return through
+        unseen = sum(self.aisle_capacity[a] for a in self.aisle_set - driven)
+        prob = _reveal(unseen, c, self.n)
+        out = prob[0] * np.where(prob[0] > 0, through, 0.0)
+        for j in range(1, c + 1):
+            after_j = np.concatenate((np.full(j, INF), through[:-j]))  # f - j left unseen
+            best = np.zeros(self.n + 1)
+            for k, cost in enumerate(spots, start=1):
+                weight = math.comb(c - k, j - 1) / math.comb(c, j)
+                if weight > 0:
+                    best += weight * np.minimum(cost, after_j)
+            out += prob[j] * np.where(prob[j] > 0, best, 0.0)
+        return out
+
+
 @lru_cache(maxsize=4)
 def tables(lot: Lot, costs: CostModel) -> BayesTables:
     """The per-lot, per-costs table: every episode and counter reads the same one."""
     return BayesTables(lot, costs, lot.n_spots)
+
+
+@lru_cache(maxsize=4)
+def sight_tables(lot: Lot, costs: CostModel) -> SightTables:
+    """The table of aisle sensing, shared as :func:`tables` is."""
+    return SightTables(lot, costs, lot.n_spots)
+
+
+def counter_posterior(unseen: int, seen_free: int, n: int, spot_left: bool = True) -> np.ndarray:
+    """P(f free among the ``unseen`` spots), no counter: uniform prior over the lot's count.
+
+    With every count ``F`` of the ``n`` spots equally likely and every arrangement of a count
+    equally likely, ``P(f | seen_free free sensed) ~ C(unseen, f) / C(n, seen_free + f)``;
+    ``spot_left`` conditions on ``f >= 1`` while any spot is unseen. Shape ``(n + 1,)``, zero
+    beyond ``unseen``.
+    """
+    out = np.zeros(n + 1)
+    if unseen <= 0:
+        out[0] = 1.0
+        return out
+    f = np.arange(1 if spot_left else 0, min(unseen, n - seen_free) + 1)
+    if len(f) == 0:
+        out[0] = 1.0
+        return out
+    logs = np.array(
+        [
+            math.lgamma(unseen + 1)
+            - math.lgamma(k + 1)
+            - math.lgamma(unseen - k + 1)
+            - (
+                math.lgamma(n + 1)
+                - math.lgamma(seen_free + k + 1)
+                - math.lgamma(n - seen_free - k + 1)
+            )
+            for k in f
+        ]
+    )
+    w = np.exp(logs - logs.max())
+    out[f] = w / w.sum()
+    return out
 
 
 def exact_work(lot: Lot, knowledge: Knowledge) -> int:
@@ -313,6 +415,18 @@ class BayesPlanner:
 
     ``values`` are the expected costs to go of each direction, ``park_cost`` the cost of parking
     here; it parks when that is not above the best direction's expected cost.
+
+    What it is told (``ctx.information``): a ``noisy``, ``delayed`` or ``biased`` reading is used
+    as if exact (clipped to [seen, capacity] before it gets here). With the counter ``off`` the
+    unseen free count has the posterior of a uniform prior over the lot's count
+    (:func:`counter_posterior`), which always leaves some chance that nothing is free ahead; as
+    passing a free spot then risks ending the lap with none (no second lap on a static lot), it
+    never passes one unless a spot ahead is certain (seen), and picks its direction by the
+    known-counter values averaged over the posterior given a spot is left (the value of learning
+    the count at once: an optimistic stand-in for the partially observed problem), flagged
+    ``approximate``. With ``aisle`` sensing it plans on :class:`SightTables` (exact: it
+    sees the whole aisle on entering it); with ``range`` sensing it plans as with ``adjacent``
+    (a policy that ignores what it sees ahead: valid, not optimal).
     """
 
     ctx: PlanContext
@@ -328,9 +442,12 @@ class BayesPlanner:
             return Decision(park=free_here, next=None, park_cost=_finite(park_cost))
         f = knowledge.n_available(lot)
         approximate = False
+        info = ctx.information
         if exact_work(lot, knowledge) > MAX_WORK:
             values = expected_guarded(ctx, knowledge, moves)
             approximate = True
+        elif info.sensing == "aisle" or not info.counter_known:
+            values, approximate = self.informed_values(knowledge, moves, free_here)
         elif f == 0 and not free_here:
             values = _second_lap_values(ctx, knowledge, moves)
         else:
@@ -361,6 +478,76 @@ class BayesPlanner:
                 value = tab.connector_value(move, here, driven)
             out[move] = float(step + value[f])
         return out
+
+    def informed_values(
+        self, knowledge: Knowledge, moves: list[str], free_here: bool
+    ) -> tuple[dict[str, float], bool]:
+        """The values under the scenario's information model; and whether they are approximate."""
+        lot, info = self.ctx.lot, self.ctx.information
+        sight = info.sensing == "aisle"
+        vectors, unseen, ahead_free = self.value_vectors(knowledge, moves, sight)
+        if info.counter_known:
+            f = max(0, min(unseen, knowledge.n_available(lot) - ahead_free))
+            values = {m: float(v[f]) for m, v in vectors.items()}
+            approximate = False
+        else:
+            f = 0 if unseen == 0 else -1
+            seen = knowledge.free_seen_in_lap() + ahead_free
+            values = {}
+            for spot_left in (False, True):  # certain of a spot first, then given one is left
+                weights = counter_posterior(unseen, seen, lot.n_spots, spot_left)
+                values = {
+                    m: float(np.sum(np.where(weights > 0, v, 0.0) * weights))
+                    for m, v in vectors.items()
+                }
+                if free_here or any(v < INF for v in values.values()):
+                    break
+            approximate = True
+        if f == 0 and not free_here and all(v == INF for v in values.values()):
+            values = _second_lap_values(self.ctx, knowledge, moves)
+        return values, approximate
+
+    def value_vectors(
+        self, knowledge: Knowledge, moves: list[str], sight: bool
+    ) -> tuple[dict[str, np.ndarray], int, int]:
+        """Each move's cost to go as a vector over the free count among the spots not sensed;
+        with that count's room (the unsensed capacity) and the free spots sensed ahead."""
+        lot, costs = self.ctx.lot, self.ctx.costs
+        tab = sight_tables(lot, costs) if sight else tables(lot, costs)
+        here = knowledge.here
+        driven = knowledge.visited_aisles(lot)
+        row = lot.aisle_of(here)
+        unseen, ahead_free = knowledge.unvisited_capacity(lot), 0
+        out: dict[str, np.ndarray] = {}
+        for move in moves:
+            step = costs.w_running * costs.edge[(here, move)]
+            node = lot.nodes[move]
+            if node.kind == "spot" and row == node.row and sight:  # the rest of the aisle, seen
+                assert isinstance(tab, SightTables)
+                eastward = lot.nodes[knowledge.prev or here].col < lot.nodes[here].col
+                span = tab._span(row, "L" if eastward else "R")
+                start = span.index(move)
+                ahead = span[start:]
+                ahead_free = sum(int(knowledge.seen.get(n, 0)) for n in ahead)
+                unseen -= sum(lot.capacity(n) for n in ahead)
+                exit_conn = lot.connector(row, "R" if eastward else "L")  # type: ignore[arg-type]
+                value = tab.through(span, start, exit_conn, driven)
+                run = tab.run_along(span, start)
+                for i, n in enumerate(ahead):
+                    if knowledge.seen.get(n, 0) > 0:
+                        value = np.minimum(value, costs.w_running * run[i] + costs.park_cost(n))
+            elif node.kind == "spot" and row == node.row:  # on along the current aisle
+                value = tab.node_value(move, here, driven - {row})
+            elif node.kind == "spot" and sight:  # turning into a new aisle, seen on entering
+                assert isinstance(tab, SightTables)
+                side = "L" if here == lot.connector(node.row, "L") else "R"
+                value = tab.revealed(node.row, side, driven)
+            elif node.kind == "spot":  # turning into a new aisle
+                value = tab.node_value(move, here, driven)
+            else:
+                value = tab.connector_value(move, here, driven)
+            out[move] = step + value
+        return out, unseen, ahead_free
 
 
 def _finite(value: float) -> float | None:

@@ -26,6 +26,7 @@ import numpy as np
 from parksim.episodes.backend import Searcher, limits_of
 from parksim.episodes.decide import timed_decide
 from parksim.episodes.search import SearchLog
+from parksim.information import CounterReader, InformationSettings, sensed_ahead
 from parksim.knowledge import Knowledge
 from parksim.planners import Planner, observe_truth, strategy
 
@@ -51,8 +52,11 @@ class SumoAgent:
         searcher: Searcher,
         on_decision: DecisionHook | None = None,
         on_booked: BookedHook | None = None,
+        reader: CounterReader | None = None,
     ) -> None:
         self.world = world
+        # the counter as this searcher is shown it (the exact one unless the backend says)
+        self.reader = reader or CounterReader(InformationSettings(), world.lot.n_spots, None)
         self.api = world.api
         self.netmap = world.netmap
         self.lot = world.lot
@@ -169,10 +173,18 @@ class SumoAgent:
     def finish_timeout(self, elapsed: float) -> None:
         self.log.finish("timeout", elapsed, self.driven())
 
+    def read_counter(self, knowledge: Knowledge, elapsed: float) -> int:
+        """The counter as this searcher's information model shows it now."""
+        return self.reader.read(self.world.counter(), elapsed, knowledge.free_seen_in_lap())
+
     def arrive(self, knowledge: Knowledge, node: str, elapsed: float) -> Knowledge:
-        return knowledge.arrive(
-            node, len(self.world.free_spots_at(node)), self.world.counter(), elapsed
-        )
+        """Sense ``node`` and what the sensing model shows ahead; read the counter."""
+        free = self.world.free_spots_at
+        prev = knowledge.here
+        knowledge = knowledge.arrive(node, len(free(node)), knowledge.counter, elapsed)
+        ahead = sensed_ahead(self.lot, prev, node, self.reader.settings)
+        knowledge = knowledge.glimpse({n: len(free(n)) for n in ahead}, elapsed)
+        return knowledge.with_counter(self.read_counter(knowledge, elapsed))
 
     def decision_hook(self, knowledge: Knowledge) -> None:
         if self.on_decision is not None:
@@ -190,8 +202,9 @@ class PlannerAgent(SumoAgent):
         rng: np.random.Generator,
         on_decision: DecisionHook | None = None,
         on_booked: BookedHook | None = None,
+        reader: CounterReader | None = None,
     ) -> None:
-        super().__init__(world, searcher, on_decision, on_booked)
+        super().__init__(world, searcher, on_decision, on_booked, reader)
         self.make, self.rng = make, rng
         self.expected: str | None = None
 
@@ -201,7 +214,7 @@ class PlannerAgent(SumoAgent):
         self.planner = self.make(log.free_nodes_at_entry)
         self.sees_truth = strategy(self.planner.name).needs_truth
         self.truth = log.free_nodes_at_entry
-        self.knowledge = Knowledge.at_entrance(log.free_at_entry)
+        self.knowledge = Knowledge.at_entrance(self.reader.read(log.free_at_entry, 0.0))
         log.cycles += 1  # the entrance: the first node where the vehicle decides
         self.decide(ENTRANCE_EDGE)
 
@@ -231,9 +244,9 @@ class PlannerAgent(SumoAgent):
                     self.truth = self.truth - {knowledge.here}
                     observe_truth(self.planner, self.truth)
                 # book() tried every free spot here: none is left that it can stop for
-                knowledge = knowledge.sense_again(0, world.now() - self.start_time).with_counter(
-                    world.counter()
-                )
+                elapsed = world.now() - self.start_time
+                knowledge = knowledge.sense_again(0, elapsed)
+                knowledge = knowledge.with_counter(self.read_counter(knowledge, elapsed))
                 continue
             if decision.next is not None:
                 self.api.vehicle.setRoute(
@@ -251,7 +264,9 @@ class PlannerAgent(SumoAgent):
                 )
                 return
             log.lap_complete(world.now())
-            knowledge = knowledge.new_lap().with_counter(world.counter())
+            knowledge = knowledge.new_lap()
+            elapsed = world.now() - self.start_time
+            knowledge = knowledge.with_counter(self.read_counter(knowledge, elapsed))
             if self.sees_truth:  # the oracle looks again, as at the entry
                 self.truth = world.free_nodes() - unbookable
                 observe_truth(self.planner, self.truth)
@@ -274,9 +289,10 @@ class PlannerAgent(SumoAgent):
                 veh.replaceStop(vid, 0, "")
                 self.target = self.target_area = None
                 free = len(self.world.free_spots_at(self.knowledge.here))
-                self.knowledge = self.knowledge.sense_again(
-                    free, now - self.start_time
-                ).with_counter(self.world.counter())
+                knowledge = self.knowledge.sense_again(free, now - self.start_time)
+                self.knowledge = knowledge.with_counter(
+                    self.read_counter(knowledge, now - self.start_time)
+                )
                 self.decide(self.last_edge)
                 return
         elapsed = now - self.start_time

@@ -16,6 +16,7 @@ from dataclasses import replace
 from typing import Any
 
 from parksim.episodes.backend import EpisodeRun, Searcher, drive
+from parksim.information import CounterReader, information_rng
 from parksim.occupancy import draw_free_spots
 from parksim.planners import make_planner
 from parksim.scenario import Scenario
@@ -192,8 +193,13 @@ class SumoBackend:
                 def make(free_nodes, name=searcher.strategy):
                     return make_planner(name, ctx, free_nodes=free_nodes)
 
+                reader = CounterReader(
+                    scenario.information, lot.n_spots, information_rng(seed, searcher.index)
+                )
                 agents.append(
-                    PlannerAgent(world, searcher, make, searcher.rng(seed), on_decision, on_booked)
+                    PlannerAgent(
+                        world, searcher, make, searcher.rng(seed), on_decision, on_booked, reader
+                    )
                 )
             world.join(agents)
             try:  # set-up errors too become error records; open_sumo closes SUMO either way
