@@ -255,3 +255,35 @@ def test_the_counter_posterior_is_a_distribution_over_the_room_left():
     # more free seen: more free expected among the unseen (the uniform prior learns the rate)
     mean = lambda s: float(np.arange(21) @ counter_posterior(10, s, 20))  # noqa: E731
     assert mean(0) < mean(5) < mean(10)
+
+
+# --- the sweep over information levels ------------------------------------------------------
+def test_a_sweep_over_levels_keys_records_summarises_and_plots_them(tmp_path):
+    from parksim.experiments.plan import plan_sweep
+    from parksim.experiments.plots import plot_results
+    from parksim.experiments.store import read_results
+    from parksim.experiments.summary import summarise
+    from parksim.experiments.sweep import run_sweep
+
+    out = tmp_path / "v.csv"
+    plan = plan_sweep(
+        "scenarios/default.toml",
+        strategies="bayes,guarded",
+        seeds="0..2",
+        occupancies="0.85",
+        information="exact,noisy:8,aisle",
+        workers=1,
+    )
+    report = run_sweep(plan, out, progress=False)
+    assert report.ran == 2 * 3 * 3
+    frame = read_results(out)
+    assert list(dict.fromkeys(frame["information"])) == ["exact", "noisy:8", "aisle"]
+    table = summarise(frame).set_index(["strategy", "information"])
+    assert table.loc[("bayes", "exact"), "cost_vs_bayes_mean"] == 0.0
+    assert table.loc[("bayes", "aisle"), "cost_vs_bayes_mean"] <= 0.0  # seeing more never hurt here
+    exact = frame[(frame["strategy"] == "guarded") & (frame["information"] == "exact")]
+    noisy = frame[(frame["strategy"] == "guarded") & (frame["information"] == "noisy:8")]
+    assert list(exact["free_at_entry"]) == list(noisy["free_at_entry"])  # the same lots
+    assert any(p.name == "v.information.png" and p.stat().st_size > 0 for p in plot_results(out))
+    again = run_sweep(plan, out, resume=True, progress=False)  # keyed by level: nothing to run
+    assert (again.ran, again.skipped) == (0, 18)

@@ -5,8 +5,13 @@
   the white diamond is the mean.
 - ``NAME.occupancy.png``: mean regret against occupancy, one line per strategy, bars the 95%
   t-interval (left); the share of episodes that parked (right).
+  Both show the sweep's first information level only.
 - ``NAME.emissions.png`` (SUMO rows only): CO2 (top) and fuel (bottom) from the gate to the
   stop, one box per strategy, one column per occupancy.
+- ``NAME.information.png`` (when the sweep holds more than one information level): the value
+  of information. Mean regret against the oracle (left) and mean cost less bayes's with the
+  paper's information (``exact``: right), per strategy, against the information level, in the
+  order the sweep names them; one panel row per occupancy, bars the 95% t-interval.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ def plot_paths(results: str | Path) -> dict[str, Path]:
         "distributions": results.with_name(results.stem + ".distributions.png"),
         "occupancy": results.with_name(results.stem + ".occupancy.png"),
         "emissions": results.with_name(results.stem + ".emissions.png"),
+        "information": results.with_name(results.stem + ".information.png"),
     }
 
 
@@ -160,19 +166,60 @@ def plot_occupancy(frame: pd.DataFrame, out: Path) -> Path:
     return out
 
 
+def plot_information(frame: pd.DataFrame, out: Path) -> Path:
+    table = summarise(frame)
+    levels = list(dict.fromkeys(frame["information"]))
+    occupancies = sorted(table["occupancy"].unique())
+    pairs = list(dict.fromkeys(zip(table["strategy"], table["solver"], strict=True)))
+    with_solver = len({s for s, _ in pairs}) < len(pairs)
+    fig, axes = plt.subplots(
+        len(occupancies), 2, figsize=(12, 4.2 * len(occupancies)), squeeze=False
+    )
+    metrics = (
+        ("regret", "mean regret: cost - oracle cost"),
+        ("cost_vs_bayes", "mean cost - bayes's (exact counter)"),
+    )
+    for row, occ in enumerate(occupancies):
+        here = table[table["occupancy"] == occ]
+        for col, (metric, ylabel) in enumerate(metrics):
+            ax = axes[row][col]
+            for i, (strategy, solver) in enumerate(pairs):
+                rows = here[(here["strategy"] == strategy) & (here["solver"] == solver)]
+                rows = rows.set_index("information").reindex(levels)
+                x = [j + (i - (len(pairs) - 1) / 2) * 0.06 for j in range(len(levels))]
+                mean, lo, hi = rows[f"{metric}_mean"], rows[f"{metric}_lo"], rows[f"{metric}_hi"]
+                err = [(mean - lo).fillna(0).clip(lower=0), (hi - mean).fillna(0).clip(lower=0)]
+                label = _name(strategy, solver, with_solver)
+                ax.errorbar(x, mean, yerr=err, marker="o", capsize=3, label=label)
+            ax.set_xticks(range(len(levels)))
+            ax.set_xticklabels(levels, rotation=25, ha="right")
+            ax.set_ylabel(ylabel)
+            ax.set_title(f"occupancy {occ:g}")
+            ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle(f"What information is worth: {_label(frame)}")
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
+
+
 def plot_results(results: str | Path) -> list[Path]:
     """Write the sweep's pictures next to its CSV; returns their paths."""
     frame = read_results(results)
     paths = plot_paths(results)
     if frame.empty:
         return []
+    first = frame[frame["information"] == frame["information"].iloc[0]]  # the first level
     try:
         written = [
-            plot_distributions(frame, paths["distributions"]),
-            plot_occupancy(frame, paths["occupancy"]),
+            plot_distributions(first, paths["distributions"]),
+            plot_occupancy(first, paths["occupancy"]),
         ]
         if frame["co2_g"].notna().any():
-            written.append(plot_emissions(frame, paths["emissions"]))
+            written.append(plot_emissions(first, paths["emissions"]))
+        if frame["information"].nunique() > 1:
+            written.append(plot_information(frame, paths["information"]))
         return written
     except OSError as err:  # a folder there, no room, no permission
         plt.close("all")

@@ -313,9 +313,9 @@ class ResultsFile:
             self.keys.add(line_key([format_value(r[c]) for c in COLUMNS]))
         return len(rows)
 
-    def sort(self, strategy_order: Sequence[str] = ()) -> None:
+    def sort(self, strategy_order: Sequence[str] = (), level_order: Sequence[str] = ()) -> None:
         """Sort the finished CSV (under the lock, so no other sweep sees it half done)."""
-        sort_results(self.path, strategy_order)
+        sort_results(self.path, strategy_order, level_order)
 
     def close(self) -> None:
         if self._fd >= 0:
@@ -347,8 +347,11 @@ def _replace(path: Path, data: bytes) -> None:
     os.replace(tmp, path)
 
 
-def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
-    """Rewrite the CSV sorted by key (strategies in the given order first), atomically.
+def sort_results(
+    path: str | Path, strategy_order: Sequence[str] = (), level_order: Sequence[str] = ()
+) -> None:
+    """Rewrite the CSV sorted by key (strategies and information levels in the given order
+    first), atomically.
 
     Lines are kept byte for byte; only their order changes. A kill during the rewrite leaves the
     unsorted file, which is as good.
@@ -360,6 +363,7 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
         return
     header, body = lines[0], lines[1:]
     rank = {s: i for i, s in enumerate(strategy_order)}
+    level_rank = {s: i for i, s in enumerate(level_order)}
 
     def order(line: str):
         k = line_key(next(csv.reader([line])))
@@ -368,6 +372,7 @@ def sort_results(path: str | Path, strategy_order: Sequence[str] = ()) -> None:
             k.strategy,
             k.backend,
             k.solver,
+            level_rank.get(k.information, len(level_rank)),
             k.information,
             k.occupancy,
             k.seed,

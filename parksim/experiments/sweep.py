@@ -119,6 +119,6 @@ def _run(plan, out, resume, overwrite, retry_errors, progress, episode_fn, clien
                         bar.set_postfix(errors=report.errors, refresh=False)
         finally:
             report.elapsed_s = time.perf_counter() - start
-        results.sort(plan.strategies)
+        results.sort(plan.strategies, plan.information)
     report.elapsed_s = time.perf_counter() - start
     return report

@@ -110,7 +110,12 @@ def _direction_decision(
 
 @dataclass
 class GuardedPlanner:
-    """Guarded strategy (eq. 6): the lot answers each direction, then the car answers the lot."""
+    """Guarded strategy (eq. 6): the lot answers each direction, then the car answers the lot.
+
+    It takes the counter reading as exact, whatever the information model (parksim.information):
+    a noisy, delayed or biased reading reaches it clipped to [free seen, capacity], and with
+    the counter off the reading is the capacity, so the lot may leave every unseen spot free.
+    """
 
     ctx: PlanContext
     name: str = "guarded"
@@ -130,7 +135,12 @@ class GuardedPlanner:
 
 @dataclass
 class SecurePlanner:
-    """Secure strategy (eq. 5): the car commits to a traversal, then the lot answers it."""
+    """Secure strategy (eq. 5): the car commits to a traversal, then the lot answers it.
+
+    It takes the counter reading as exact, whatever the information model (parksim.information):
+    a noisy, delayed or biased reading reaches it clipped to [free seen, capacity], and with
+    the counter off the reading is the capacity, so the lot may leave every unseen spot free.
+    """
 
     ctx: PlanContext
     name: str = "secure"
@@ -166,6 +176,10 @@ class SecurePlanner:
 @dataclass
 class ExpectedPlanner:
     """expected (beyond the paper): guarded with the lot's worst reply replaced by its average.
+
+    Like guarded it takes the counter reading as exact (noisy, delayed or biased readings
+    clipped to [free seen, capacity]; the capacity with the counter off), and it plans as with
+    adjacent sensing: what it senses ahead is not used.
 
     Per direction, the expected cost of the cheapest free node within the group's reach when the
     counter's free spots are spread uniformly over the unvisited spots (closed form,

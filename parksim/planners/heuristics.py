@@ -106,7 +106,8 @@ class PrudentPlanner:
     it meets there, hoping for one nearer the door. A later free spot in that aisle is taken if
     it is nearer the door than every free spot passed. Failing that, it goes on through the
     aisles in rank order and takes the first free spot met. It takes a free spot it would pass
-    when the counter says no other is left ahead (``n_a = 0``).
+    when the counter says no other is left ahead (``n_a = 0``): a reading taken as exact (so with
+    the counter off, which reads the capacity, it never does, and may pass the last free spot).
     """
 
     ctx: PlanContext
