@@ -227,16 +227,17 @@ def sensed_ahead(
     """The aisle nodes beyond ``node`` (reached from ``prev``) the car senses too, nearest first."""
     if settings.sensing == "adjacent" or prev is None:
         return ()
-    row = lot.aisle_of(node)
-    if row is None:
+    aisle_id = lot.aisle_of(node)
+    if aisle_id is None:
         return ()
-    if settings.sensing == "aisle" and lot.aisle_of(prev) == row:
+    if settings.sensing == "aisle" and lot.aisle_of(prev) == aisle_id:
         return ()  # sensed on entering the aisle already
-    col = lot.nodes[node].col
-    eastward = lot.nodes[prev].col < col
-    span = [n for n in lot.aisle_nodes(row) if (lot.nodes[n].col > col) == eastward and n != node]
-    span.sort(key=lambda n: abs(lot.nodes[n].col - col))
-    return tuple(span if settings.sensing == "aisle" else span[: settings.range_nodes])
+    aisle = lot.aisle(aisle_id)
+    walk = aisle.span(0)
+    if walk[walk.index(node) - 1] != prev:
+        walk = aisle.span(1)
+    ahead = walk[walk.index(node) + 1 : -1]
+    return tuple(ahead if settings.sensing == "aisle" else ahead[: settings.range_nodes])
 
 
 __all__ = [

@@ -188,7 +188,7 @@ def test_sensed_ahead_follows_the_direction_of_travel():
     two = InformationSettings(sensing="range", range_nodes=2)
     assert sensed_ahead(lot, "r1c1", "r1c2", two) == ("r1c3", "r1c4")
     assert sensed_ahead(lot, "r1c5", "r1c4", two) == ("r1c3", "r1c2")
-    assert len(sensed_ahead(lot, "r1c1", "r1c2", aisle)) == lot.columns - 3
+    assert sensed_ahead(lot, "r1c1", "r1c2", aisle) == lot.aisle_nodes(lot.aisle_of("r1c2"))[1:]
     assert sensed_ahead(lot, "r1c2", "r1c3", aisle) == ()  # seen on entering already
     assert sensed_ahead(lot, "r1c1", "r1c2", InformationSettings()) == ()
     assert sensed_ahead(lot, "r1c1", "r2c1", aisle) == ()  # a connector

@@ -253,15 +253,13 @@ class SightTables(BayesTables):
     through with ``f - j`` left, whichever costs less: nothing is left to learn in the aisle.
     """
 
-    def aisle_value(self, row: int, side: str, driven: frozenset[int]) -> np.ndarray:
-        key = (row, side, driven)
+    def aisle_value(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
+        key = (aisle, side, driven)
         found = self.entered.get(key)
         if found is None:
-            conn = self.lot.connector(row, side)  # type: ignore[arg-type]
-            first = self._span(row, side)[0]
-            found = self.costs.w_running * self.costs.edge[(conn, first)]
-            found = found + self.revealed(row, side, driven)
-            self.entered[key] = found
+            end, first = self.lot.aisle(aisle).span(side)[:2]
+            step = self.costs.w_running * self.costs.edge[(end, first)]
+            found = self.entered[key] = step + self.revealed(aisle, side, driven)
         return found
 
     def run_along(self, span: list[str], start: int) -> list[float]:
@@ -271,17 +269,19 @@ class SightTables(BayesTables):
             out.append(out[-1] + edge[(a, b)])
         return out
 
-    def through(self, span: list[str], start: int, exit_conn: str, after: frozenset[int]):
+    def through(
+        self, span: list[str], start: int, exit_end: str, after: frozenset[int]
+    ) -> np.ndarray:
         """Cost to go from ``span[start]`` on, driving through the aisle without parking."""
-        run = self.run_along(span, start)[-1] + self.costs.edge[(span[-1], exit_conn)]
-        return self.costs.w_running * run + self.connector_value(exit_conn, span[-1], after)
+        run = self.run_along(span, start)[-1] + self.costs.edge[(span[-1], exit_end)]
+        return self.costs.w_running * run + self.connector_value(exit_end, span[-1], after)
 
-    def revealed(self, row: int, side: str, driven: frozenset[int]) -> np.ndarray:
+    def revealed(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
         """Expected cost to go on arriving at the aisle's first node, the whole aisle seen."""
         lot, costs = self.lot, self.costs
-        span = self._span(row, side)
-        exit_conn = lot.connector(row, "R" if side == "L" else "L")  # type: ignore[arg-type]
-        through = self.through(span, 0, exit_conn, driven | {row})
+        walk = lot.aisle(aisle).span(side)
+        span, exit_end = list(walk[1:-1]), walk[-1]
+        through = self.through(span, 0, exit_end, driven | {aisle})
         run = self.run_along(span, 0)
         spots = sorted(
             costs.w_running * run[i] + costs.park_cost(node)
@@ -516,33 +516,30 @@ class BayesPlanner:
         tab = sight_tables(lot, costs) if sight else tables(lot, costs)
         here = knowledge.here
         driven = knowledge.visited_aisles(lot)
-        row = lot.aisle_of(here)
+        here_aisle = lot.aisle_of(here)
         unseen, ahead_free = knowledge.unvisited_capacity(lot), 0
         out: dict[str, np.ndarray] = {}
         for move in moves:
             step = costs.w_running * costs.edge[(here, move)]
-            node = lot.nodes[move]
-            if node.kind == "spot" and row == node.row and sight:  # the rest of the aisle, seen
-                assert isinstance(tab, SightTables)
-                eastward = lot.nodes[knowledge.prev or here].col < lot.nodes[here].col
-                span = tab._span(row, "L" if eastward else "R")
+            aisle = lot.aisle_of(move)
+            if aisle is not None and aisle == here_aisle and isinstance(tab, SightTables):
+                # on along the current aisle, its rest seen on entering
+                walk = tab._heading(here, knowledge.prev or here)
+                span, exit_end = list(walk[1:-1]), walk[-1]
                 start = span.index(move)
                 ahead = span[start:]
                 ahead_free = sum(int(knowledge.seen.get(n, 0)) for n in ahead)
                 unseen -= sum(lot.capacity(n) for n in ahead)
-                exit_conn = lot.connector(row, "R" if eastward else "L")  # type: ignore[arg-type]
-                value = tab.through(span, start, exit_conn, driven)
+                value = tab.through(span, start, exit_end, driven)
                 run = tab.run_along(span, start)
                 for i, n in enumerate(ahead):
                     if knowledge.seen.get(n, 0) > 0:
                         value = np.minimum(value, costs.w_running * run[i] + costs.park_cost(n))
-            elif node.kind == "spot" and row == node.row:  # on along the current aisle
-                value = tab.node_value(move, here, driven - {row})
-            elif node.kind == "spot" and sight:  # turning into a new aisle, seen on entering
-                assert isinstance(tab, SightTables)
-                side = "L" if here == lot.connector(node.row, "L") else "R"
-                value = tab.revealed(node.row, side, driven)
-            elif node.kind == "spot":  # turning into a new aisle
+            elif aisle is not None and aisle == here_aisle:  # on along the current aisle
+                value = tab.node_value(move, here, driven - {aisle})
+            elif aisle is not None and isinstance(tab, SightTables):  # into a new aisle, seen
+                value = tab.revealed(aisle, lot.entry_side(aisle, here), driven)
+            elif aisle is not None:  # turning into a new aisle
                 value = tab.node_value(move, here, driven)
             else:
                 value = tab.connector_value(move, here, driven)
