@@ -204,11 +204,9 @@ class CounterReader:
         if s.counter == "off":
             value = self.capacity
         elif s.counter == "noisy":
-            value = (
-                truth + round(float(self.rng.normal(0.0, s.noise_spots)))
-                if s.noise_spots
-                else truth
-            )
+            if self.rng is None:
+                raise ValueError("a noisy counter needs the searcher's information stream")
+            value = truth + round(float(self.rng.normal(0.0, s.noise_spots)))
         elif s.counter == "delayed":
             due = self._shown is None or math.floor(now_s / s.period_s) > math.floor(
                 self._refreshed_at / s.period_s

@@ -1,11 +1,11 @@
 """Which files a sweep writes, and whether it may replace them.
 
 A sweep ``X.csv`` writes ``X.csv``, ``X.summary.csv``, ``X.distributions.png``,
-``X.occupancy.png`` and, for SUMO rows, ``X.emissions.png``. The rule is one for all: a file
-that exists is replaced only with consent (``--resume`` or ``--overwrite``; ``parksim plot``
-asks for its side files by its nature), and even then only if it is a file parksim writes (the
-sweep header, the summary header, a PNG image). Anything else (a user's data, a scenario) is
-refused, untouched.
+``X.occupancy.png``, for SUMO rows ``X.emissions.png`` and, over several information levels,
+``X.information.png``. The rule is one for all: a file that exists is replaced only with
+consent (``--resume`` or ``--overwrite``; ``parksim plot`` asks for its side files by its
+nature), and even then only if it is a file parksim writes (the sweep header, the summary
+header, a PNG image). Anything else (a user's data, a scenario) is refused, untouched.
 """
 
 from __future__ import annotations
@@ -14,13 +14,17 @@ from pathlib import Path
 
 from parksim.experiments.store import ResultsError, acquire_lock, is_sweep_csv, lock_path
 
-SUMMARY_HEADER_START = b"backend,strategy,solver,occupancy,episodes,"
+SUMMARY_HEADER_STARTS = (
+    b"backend,strategy,solver,information,occupancy,episodes,",
+    b"backend,strategy,solver,occupancy,episodes,",  # before the information levels
+)
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 SIDE_SUFFIXES = {
     ".summary.csv": "a parksim summary",
     ".distributions.png": "a PNG picture",
     ".occupancy.png": "a PNG picture",
     ".emissions.png": "a PNG picture",
+    ".information.png": "a PNG picture",
 }
 NEVER_OUT = (".toml", ".json", ".py", ".xml")
 
@@ -44,7 +48,8 @@ def is_ours(path: Path, kind: str) -> bool:
     if path.stat().st_size == 0:
         return True
     if kind == "a parksim summary":
-        return _head(path, len(SUMMARY_HEADER_START)) == SUMMARY_HEADER_START
+        head = _head(path, max(map(len, SUMMARY_HEADER_STARTS)))
+        return any(head.startswith(start) for start in SUMMARY_HEADER_STARTS)
     return _head(path, len(PNG_MAGIC)) == PNG_MAGIC
 
 

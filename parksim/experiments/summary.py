@@ -62,6 +62,8 @@ def wilson_interval(successes: int, n: int) -> tuple[float, float, float]:
 def summarise(frame: pd.DataFrame) -> pd.DataFrame:
     """One row per (backend, strategy, solver, information, occupancy), in the order strategies
     (and levels) appear."""
+    if "information" not in frame:  # rows from before the information levels
+        frame = frame.assign(information=EXACT_LEVEL)
     order = list(dict.fromkeys(frame["strategy"]))
     levels = list(dict.fromkeys(frame["information"]))
     ran = frame[frame["outcome"] != "error"]

@@ -58,6 +58,7 @@ from parksim.planners.worst_case import expected_guarded
 from parksim.routes import INF, reach
 
 MAX_WORK = 60_000  # 2^R x R x L node steps: above this the exact table is not built
+NOTHING_LEFT_RISK = 1e-3  # counter off: the chance of no free spot ahead bayes lets pass
 
 Entry = tuple[int, EntrySide, float]  # (aisle, end it is entered at, junction walk's cost)
 Junction = tuple[str, str | None]  # (node off the aisles, previous node)
@@ -419,14 +420,15 @@ class BayesPlanner:
     What it is told (``ctx.information``): a ``noisy``, ``delayed`` or ``biased`` reading is used
     as if exact (clipped to [seen, capacity] before it gets here). With the counter ``off`` the
     unseen free count has the posterior of a uniform prior over the lot's count
-    (:func:`counter_posterior`), which always leaves some chance that nothing is free ahead; as
-    passing a free spot then risks ending the lap with none (no second lap on a static lot), it
-    never passes one unless a spot ahead is certain (seen), and picks its direction by the
-    known-counter values averaged over the posterior given a spot is left (the value of learning
-    the count at once: an optimistic stand-in for the partially observed problem), flagged
-    ``approximate``. With ``aisle`` sensing it plans on :class:`SightTables` (exact: it
-    sees the whole aisle on entering it); with ``range`` sensing it plans as with ``adjacent``
-    (a policy that ignores what it sees ahead: valid, not optimal).
+    (:func:`counter_posterior`). Passing a free spot risks ending the lap with none (no second
+    lap on a static lot, an infinite cost): while the posterior chance that nothing is free
+    ahead exceeds :data:`NOTHING_LEFT_RISK` it weighs that chance, so it never passes a free
+    spot unless one ahead is certain (seen); below it, it plans given a spot is left. Either way
+    a direction is valued by the known-counter values averaged over the posterior (the value of
+    learning the count at once: an optimistic stand-in for the partially observed problem), and
+    the decision is flagged ``approximate``. With ``aisle`` sensing it plans on
+    :class:`SightTables` (exact: it sees the whole aisle on entering it); with ``range`` sensing
+    it plans as with ``adjacent`` (a policy that ignores what it sees ahead: valid, not optimal).
     """
 
     ctx: PlanContext
@@ -493,8 +495,11 @@ class BayesPlanner:
         else:
             f = 0 if unseen == 0 else -1
             seen = knowledge.free_seen_in_lap() + ahead_free
+            full = counter_posterior(unseen, seen, lot.n_spots, spot_left=False)
             values = {}
-            for spot_left in (False, True):  # certain of a spot first, then given one is left
+            # a real chance of nothing ahead: weigh it (a free spot is then never passed unless
+            # one ahead is certain); else, and when every move risks it, plan given a spot left
+            for spot_left in (False, True) if full[0] > NOTHING_LEFT_RISK else (True,):
                 weights = counter_posterior(unseen, seen, lot.n_spots, spot_left)
                 values = {
                     m: float(np.sum(np.where(weights > 0, v, 0.0) * weights))
