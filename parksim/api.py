@@ -95,9 +95,11 @@ def plan(
     scheduler: str | None = None,
     batch_size: int | None = None,
     options: dict[str, Any] | None = None,
+    information: str | None = None,
 ) -> SweepPlan:
     """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given;
-    ``options`` go to every episode's backend (e.g. ``sumo_output``)."""
+    ``options`` go to every episode's backend (e.g. ``sumo_output``); ``information``: the
+    levels the searchers are told, e.g. ``"exact,off,noisy:5,aisle"``."""
     from parksim.experiments.plan import plan_sweep
     from parksim.experiments.preflight import check_plan
 
@@ -114,6 +116,7 @@ def plan(
         solver=solver,
         batch_size=batch_size,
         options=options,
+        information=information,
     )
     check_plan(planned)
     return planned
@@ -197,6 +200,7 @@ def sweep(
     progress: bool = False,
     sumo_output: str | Sequence[str] | None = None,
     sumo_args: str | Sequence[str] | None = None,
+    information: str | None = None,
 ) -> pd.DataFrame:
     """Strategies x occupancies x seeds: one row per episode, the sweep CSV's columns.
 
@@ -204,11 +208,14 @@ def sweep(
     also written there (refused if it exists, unless ``overwrite``); without, it lives in a
     temporary folder only. ``sumo_output`` (e.g. ``"tripinfo,stops"``, needs ``out``) writes
     SUMO's own outputs of every episode into ``NAME.sumo/`` beside the CSV; ``sumo_args`` are
-    further SUMO options.
+    further SUMO options. ``information`` (e.g. ``"exact,off,aisle"``) sweeps what the searchers
+    are told.
     """
     from parksim.experiments.store import read_results
 
-    sweep_plan = plan(scenario, strategies, seeds, occupancy, backend, workers, solver)
+    sweep_plan = plan(
+        scenario, strategies, seeds, occupancy, backend, workers, solver, information=information
+    )
     if sumo_output or sumo_args:
         if out is None and sumo_output:
             raise InputError("sumo_output: give out= too (the outputs go beside the CSV)")
