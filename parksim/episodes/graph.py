@@ -38,6 +38,7 @@ from parksim.episodes.backend import (
 from parksim.episodes.decide import timed_decide
 from parksim.episodes.graph_traffic import GraphTraffic
 from parksim.episodes.search import SearchLog
+from parksim.information import CounterReader, information_rng, sensed_ahead
 from parksim.knowledge import Knowledge
 from parksim.lot import Lot
 from parksim.occupancy import draw_free_spots
@@ -132,8 +133,11 @@ class GraphAgent:
         searcher: Searcher,
         rng: np.random.Generator,
         on_decision: DecisionHook | None = None,
+        reader: CounterReader | None = None,
     ) -> None:
         self.world, self.ctx, self.rng = world, ctx, rng
+        self.information = scenario.information
+        self.reader = reader or CounterReader(self.information, ctx.lot.n_spots, rng)
         self.on_decision = on_decision
         self.vehicle = searcher.vehicle
         self.strategy = searcher.strategy
@@ -193,7 +197,7 @@ class GraphAgent:
             self.strategy, self.ctx, free_nodes=set(log.free_nodes_at_entry)
         )
         self.sees_truth = strategy(self.strategy).needs_truth
-        self.knowledge = Knowledge.at_entrance(counter)
+        self.knowledge = Knowledge.at_entrance(self.reader.read(counter, 0.0))
         self.start_s = self.due = now
         log.queued_s = now - log.arrival_s
         self.phase = "searching"
@@ -208,10 +212,7 @@ class GraphAgent:
         (before any car acts at this instant, so cars arriving together see the same)."""
         node, self.heading_to = self.heading_to, None
         assert node is not None
-        world = self.world
-        self.knowledge = self.knowledge.arrive(
-            node, world.free_here(node), world.counter(), self._elapsed()
-        )
+        self.knowledge = self._arrive_at(self.knowledge, node)
         self.arrived = True
 
     def _search(self, now: float) -> None:
@@ -240,9 +241,8 @@ class GraphAgent:
                 )
             if world.free_here(knowledge.here) <= 0:  # another car parked there first
                 log.replans += 1
-                self.knowledge = knowledge.sense_again(0, self._elapsed()).with_counter(
-                    world.counter()
-                )
+                knowledge = knowledge.sense_again(0, self._elapsed())
+                self.knowledge = knowledge.with_counter(self._reading(knowledge))
                 if self.sees_truth:
                     observe_truth(self.planner, world.free_nodes())
                 world.wake(now)  # decide again at once
@@ -260,7 +260,8 @@ class GraphAgent:
                 self._finish("no_spot", self._elapsed() + self.patience)
                 return
             log.lap_complete(now)
-            self.knowledge = knowledge.new_lap().with_counter(world.counter())
+            knowledge = knowledge.new_lap()
+            self.knowledge = knowledge.with_counter(self._reading(knowledge))
             if self.sees_truth:
                 observe_truth(self.planner, world.free_nodes())
             world.wake(now)
@@ -275,6 +276,18 @@ class GraphAgent:
         self.heading_to = decision.next
         self.due = self.start_s + self._elapsed()
         world.wake(self.due, self._sense)
+
+    def _reading(self, knowledge: Knowledge) -> int:
+        """The counter as this searcher's information model shows it now."""
+        return self.reader.read(self.world.counter(), self._elapsed(), knowledge.free_seen_in_lap())
+
+    def _arrive_at(self, knowledge: Knowledge, node: str) -> Knowledge:
+        """Sense ``node`` and what the sensing model shows ahead of it; read the counter."""
+        now, here, world = self._elapsed(), knowledge.here, self.world
+        knowledge = knowledge.arrive(node, world.free_here(node), knowledge.counter, now)
+        ahead = sensed_ahead(self.lot, here, node, self.information)
+        knowledge = knowledge.glimpse({n: world.free_here(n) for n in ahead}, now)
+        return knowledge.with_counter(self._reading(knowledge))
 
 
 class GraphBackend:
@@ -319,8 +332,11 @@ class GraphBackend:
         for searcher in searchers:
             if population and searcher.arrival_s is not None:
                 searcher = replace(searcher, arrival_s=origin + searcher.arrival_s)
+            reader = CounterReader(
+                scenario.information, lot.n_spots, information_rng(seed, searcher.index)
+            )
             agents.append(
-                GraphAgent(world, ctx, scenario, searcher, searcher.rng(seed), on_decision)
+                GraphAgent(world, ctx, scenario, searcher, searcher.rng(seed), on_decision, reader)
             )
 
         def observe(now: float) -> None:

@@ -17,6 +17,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from parksim.costs import CostModel
+from parksim.information import InformationSettings
 from parksim.knobs import knob
 from parksim.knowledge import Knowledge
 from parksim.lot import Lot
@@ -100,11 +101,13 @@ class Decision:
 
 @dataclass(frozen=True)
 class PlanContext:
-    """What every planner is built with: the lot, the costs and the settings."""
+    """What every planner is built with: the lot, the costs, the settings, and what the
+    searcher is told (a planner that models its information reads ``information``)."""
 
     lot: Lot
     costs: CostModel
     settings: PlannerSettings = PlannerSettings()
+    information: InformationSettings = InformationSettings()
 
     @property
     def geo(self) -> AisleGeometry:

@@ -58,6 +58,7 @@ from parksim.planners.worst_case import expected_guarded
 from parksim.routes import INF, reach
 
 MAX_WORK = 60_000  # 2^R x R x L node steps: above this the exact table is not built
+NOTHING_LEFT_RISK = 1e-3  # counter off: the chance of no free spot ahead bayes lets pass
 
 Entry = tuple[int, EntrySide, float]  # (aisle, end it is entered at, junction walk's cost)
 Junction = tuple[str, str | None]  # (node off the aisles, previous node)
@@ -243,10 +244,112 @@ class BayesTables:
         return out
 
 
+class SightTables(BayesTables):
+    """Aisle sensing: on entering an aisle the car sees every spot of it at once.
+
+    Arriving at an aisle's first node with ``f`` free among the ``U`` unseen spots reveals ``j``
+    free in the aisle's ``c`` spots (hypergeometric); they lie uniformly among the aisle's spots,
+    so the cheapest of them is the k-th cheapest spot with probability
+    ``C(c - k, j - 1) / C(c, j)``. The car then parks at the cheapest free spot or drives
+    through with ``f - j`` left, whichever costs less: nothing is left to learn in the aisle.
+    """
+
+    def aisle_value(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
+        key = (aisle, side, driven)
+        found = self.entered.get(key)
+        if found is None:
+            end, first = self.lot.aisle(aisle).span(side)[:2]
+            step = self.costs.w_running * self.costs.edge[(end, first)]
+            found = self.entered[key] = step + self.revealed(aisle, side, driven)
+        return found
+
+    def run_along(self, span: list[str], start: int) -> list[float]:
+        """Running cost from ``span[start]`` to each node of ``span`` from there on."""
+        edge, out = self.costs.edge, [0.0]
+        for a, b in zip(span[start:], span[start + 1 :], strict=False):
+            out.append(out[-1] + edge[(a, b)])
+        return out
+
+    def through(
+        self, span: list[str], start: int, exit_end: str, after: frozenset[int]
+    ) -> np.ndarray:
+        """Cost to go from ``span[start]`` on, driving through the aisle without parking."""
+        run = self.run_along(span, start)[-1] + self.costs.edge[(span[-1], exit_end)]
+        return self.costs.w_running * run + self.connector_value(exit_end, span[-1], after)
+
+    def revealed(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
+        """Expected cost to go on arriving at the aisle's first node, the whole aisle seen."""
+        lot, costs = self.lot, self.costs
+        walk = lot.aisle(aisle).span(side)
+        span, exit_end = list(walk[1:-1]), walk[-1]
+        through = self.through(span, 0, exit_end, driven | {aisle})
+        run = self.run_along(span, 0)
+        spots = sorted(
+            costs.w_running * run[i] + costs.park_cost(node)
+            for i, node in enumerate(span)
+            for _ in range(lot.capacity(node))
+        )
+        c = len(spots)
+        if c == 0:
+            return through
+        unseen = sum(self.aisle_capacity[a] for a in self.aisle_set - driven)
+        prob = _reveal(unseen, c, self.n)
+        out = prob[0] * np.where(prob[0] > 0, through, 0.0)
+        for j in range(1, c + 1):
+            after_j = np.concatenate((np.full(j, INF), through[:-j]))  # f - j left unseen
+            best = np.zeros(self.n + 1)
+            for k, cost in enumerate(spots, start=1):
+                weight = math.comb(c - k, j - 1) / math.comb(c, j)
+                if weight > 0:
+                    best += weight * np.minimum(cost, after_j)
+            out += prob[j] * np.where(prob[j] > 0, best, 0.0)
+        return out
+
+
 @lru_cache(maxsize=4)
 def tables(lot: Lot, costs: CostModel) -> BayesTables:
     """The per-lot, per-costs table: every episode and counter reads the same one."""
     return BayesTables(lot, costs, lot.n_spots)
+
+
+@lru_cache(maxsize=4)
+def sight_tables(lot: Lot, costs: CostModel) -> SightTables:
+    """The table of aisle sensing, shared as :func:`tables` is."""
+    return SightTables(lot, costs, lot.n_spots)
+
+
+def counter_posterior(unseen: int, seen_free: int, n: int, spot_left: bool = True) -> np.ndarray:
+    """P(f free among the ``unseen`` spots), no counter: uniform prior over the lot's count.
+
+    With every count ``F`` of the ``n`` spots equally likely and every arrangement of a count
+    equally likely, ``P(f | seen_free free sensed) ~ C(unseen, f) / C(n, seen_free + f)``;
+    ``spot_left`` conditions on ``f >= 1`` while any spot is unseen. Shape ``(n + 1,)``, zero
+    beyond ``unseen``.
+    """
+    out = np.zeros(n + 1)
+    if unseen <= 0:
+        out[0] = 1.0
+        return out
+    f = np.arange(1 if spot_left else 0, min(unseen, n - seen_free) + 1)
+    if len(f) == 0:
+        out[0] = 1.0
+        return out
+    logs = np.array(
+        [
+            math.lgamma(unseen + 1)
+            - math.lgamma(k + 1)
+            - math.lgamma(unseen - k + 1)
+            - (
+                math.lgamma(n + 1)
+                - math.lgamma(seen_free + k + 1)
+                - math.lgamma(n - seen_free - k + 1)
+            )
+            for k in f
+        ]
+    )
+    w = np.exp(logs - logs.max())
+    out[f] = w / w.sum()
+    return out
 
 
 def exact_work(lot: Lot, knowledge: Knowledge) -> int:
@@ -313,6 +416,19 @@ class BayesPlanner:
 
     ``values`` are the expected costs to go of each direction, ``park_cost`` the cost of parking
     here; it parks when that is not above the best direction's expected cost.
+
+    What it is told (``ctx.information``): a ``noisy``, ``delayed`` or ``biased`` reading is used
+    as if exact (clipped to [seen, capacity] before it gets here). With the counter ``off`` the
+    unseen free count has the posterior of a uniform prior over the lot's count
+    (:func:`counter_posterior`). Passing a free spot risks ending the lap with none (no second
+    lap on a static lot, an infinite cost): while the posterior chance that nothing is free
+    ahead exceeds :data:`NOTHING_LEFT_RISK` it weighs that chance, so it never passes a free
+    spot unless one ahead is certain (seen); below it, it plans given a spot is left. Either way
+    a direction is valued by the known-counter values averaged over the posterior (the value of
+    learning the count at once: an optimistic stand-in for the partially observed problem), and
+    the decision is flagged ``approximate``. With ``aisle`` sensing it plans on
+    :class:`SightTables` (exact: it sees the whole aisle on entering it); with ``range`` sensing
+    it plans as with ``adjacent`` (a policy that ignores what it sees ahead: valid, not optimal).
     """
 
     ctx: PlanContext
@@ -328,9 +444,12 @@ class BayesPlanner:
             return Decision(park=free_here, next=None, park_cost=_finite(park_cost))
         f = knowledge.n_available(lot)
         approximate = False
+        info = ctx.information
         if exact_work(lot, knowledge) > MAX_WORK:
             values = expected_guarded(ctx, knowledge, moves)
             approximate = True
+        elif info.sensing == "aisle" or not info.counter_known:
+            values, approximate = self.informed_values(knowledge, moves, free_here)
         elif f == 0 and not free_here:
             values = _second_lap_values(ctx, knowledge, moves)
         else:
@@ -361,6 +480,76 @@ class BayesPlanner:
                 value = tab.connector_value(move, here, driven)
             out[move] = float(step + value[f])
         return out
+
+    def informed_values(
+        self, knowledge: Knowledge, moves: list[str], free_here: bool
+    ) -> tuple[dict[str, float], bool]:
+        """The values under the scenario's information model; and whether they are approximate."""
+        lot, info = self.ctx.lot, self.ctx.information
+        sight = info.sensing == "aisle"
+        vectors, unseen, ahead_free = self.value_vectors(knowledge, moves, sight)
+        if info.counter_known:
+            f = max(0, min(unseen, knowledge.n_available(lot) - ahead_free))
+            values = {m: float(v[f]) for m, v in vectors.items()}
+            approximate = False
+        else:
+            f = 0 if unseen == 0 else -1
+            seen = knowledge.free_seen_in_lap() + ahead_free
+            full = counter_posterior(unseen, seen, lot.n_spots, spot_left=False)
+            values = {}
+            # a real chance of nothing ahead: weigh it (a free spot is then never passed unless
+            # one ahead is certain); else, and when every move risks it, plan given a spot left
+            for spot_left in (False, True) if full[0] > NOTHING_LEFT_RISK else (True,):
+                weights = counter_posterior(unseen, seen, lot.n_spots, spot_left)
+                values = {
+                    m: float(np.sum(np.where(weights > 0, v, 0.0) * weights))
+                    for m, v in vectors.items()
+                }
+                if free_here or any(v < INF for v in values.values()):
+                    break
+            approximate = True
+        if f == 0 and not free_here and all(v == INF for v in values.values()):
+            values = _second_lap_values(self.ctx, knowledge, moves)
+        return values, approximate
+
+    def value_vectors(
+        self, knowledge: Knowledge, moves: list[str], sight: bool
+    ) -> tuple[dict[str, np.ndarray], int, int]:
+        """Each move's cost to go as a vector over the free count among the spots not sensed;
+        with that count's room (the unsensed capacity) and the free spots sensed ahead."""
+        lot, costs = self.ctx.lot, self.ctx.costs
+        tab = sight_tables(lot, costs) if sight else tables(lot, costs)
+        here = knowledge.here
+        driven = knowledge.visited_aisles(lot)
+        here_aisle = lot.aisle_of(here)
+        unseen, ahead_free = knowledge.unvisited_capacity(lot), 0
+        out: dict[str, np.ndarray] = {}
+        for move in moves:
+            step = costs.w_running * costs.edge[(here, move)]
+            aisle = lot.aisle_of(move)
+            if aisle is not None and aisle == here_aisle and isinstance(tab, SightTables):
+                # on along the current aisle, its rest seen on entering
+                walk = tab._heading(here, knowledge.prev or here)
+                span, exit_end = list(walk[1:-1]), walk[-1]
+                start = span.index(move)
+                ahead = span[start:]
+                ahead_free = sum(int(knowledge.seen.get(n, 0)) for n in ahead)
+                unseen -= sum(lot.capacity(n) for n in ahead)
+                value = tab.through(span, start, exit_end, driven)
+                run = tab.run_along(span, start)
+                for i, n in enumerate(ahead):
+                    if knowledge.seen.get(n, 0) > 0:
+                        value = np.minimum(value, costs.w_running * run[i] + costs.park_cost(n))
+            elif aisle is not None and aisle == here_aisle:  # on along the current aisle
+                value = tab.node_value(move, here, driven - {aisle})
+            elif aisle is not None and isinstance(tab, SightTables):  # into a new aisle, seen
+                value = tab.revealed(aisle, lot.entry_side(aisle, here), driven)
+            elif aisle is not None:  # turning into a new aisle
+                value = tab.node_value(move, here, driven)
+            else:
+                value = tab.connector_value(move, here, driven)
+            out[move] = step + value
+        return out, unseen, ahead_free
 
 
 def _finite(value: float) -> float | None:

@@ -8,6 +8,7 @@ from functools import lru_cache
 from typing import Any
 
 from parksim.costs import CostModel, CostSettings, build_costs
+from parksim.information import InformationSettings
 from parksim.lot import Layout, Lot, build_lot
 from parksim.planners import SOLVERS, PlannerSettings
 from parksim.planners.base import PlanContext
@@ -30,6 +31,7 @@ class Scenario:
     digest: str  # sha256 of the scenario's content, recorded with every result
     description: str = ""
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False)
+    information: InformationSettings = InformationSettings()  # the searchers' view
 
     def lot(self) -> Lot:
         return lot_for(self.layout)
@@ -37,7 +39,11 @@ class Scenario:
     def context(self, solver: str | None = None) -> PlanContext:
         lot = self.lot()
         settings = self.planner if solver is None else _replace_solver(self.planner, solver)
-        return PlanContext(lot, costs_for(lot, self.costs), settings)
+        return PlanContext(lot, costs_for(lot, self.costs), settings, self.information)
+
+    def with_information(self, information: InformationSettings) -> Scenario:
+        """The same scenario, the searchers told what ``information`` says."""
+        return replace(self, information=information)
 
     def with_occupancy(self, occupied_fraction: float) -> Scenario:
         """The same scenario with a random occupancy of the given occupied fraction."""

@@ -17,6 +17,7 @@ from typing import Any
 
 from parksim.crowd.timeline import Timeline, lot_state
 from parksim.episodes.backend import EpisodeRun, Searcher, drive
+from parksim.information import CounterReader, information_rng
 from parksim.occupancy import draw_free_spots
 from parksim.planners import make_planner
 from parksim.scenario import Scenario
@@ -229,8 +230,13 @@ class SumoBackend:
                 def make(free_nodes, name=searcher.strategy):
                     return make_planner(name, ctx, free_nodes=free_nodes)
 
+                reader = CounterReader(
+                    scenario.information, lot.n_spots, information_rng(seed, searcher.index)
+                )
                 agents.append(
-                    PlannerAgent(world, searcher, make, searcher.rng(seed), on_decision, on_booked)
+                    PlannerAgent(
+                        world, searcher, make, searcher.rng(seed), on_decision, on_booked, reader
+                    )
                 )
             world.join(agents)
             timeline = Timeline(lot.n_spots)
