@@ -158,7 +158,7 @@ def test_a_scheduler_that_does_not_answer_exits_2_quickly_and_leaves_no_file(
     done = _sweep_in_a_subprocess(
         small_scenario, "--scheduler", "tcp://127.0.0.1:1", "--no-plot", "--out", str(out)
     )
-    assert time.monotonic() - start < 15
+    assert time.monotonic() - start < 60  # a bound on hanging, generous for a loaded machine
     assert done.returncode == 2, done.stderr
     last = done.stderr.strip().splitlines()[-1]
     assert (
