@@ -43,6 +43,9 @@ from parksim.errors import InputError
 
 COUNTER_MODES = ("exact", "off", "noisy", "delayed", "biased")
 SENSING_MODES = ("adjacent", "range", "aisle")
+# Every level's number stays within this (spots, seconds, nodes): far beyond any lot, and small
+# enough to print without an exponent, so a level's label reads back as the same level.
+MAX_LEVEL_VALUE = 1_000_000
 INFORMATION_STREAM = 4  # the searchers' counter noise (occupancy 1, planner 2, traffic 3)
 DEFAULT_LEVEL = "exact"
 
@@ -80,13 +83,18 @@ class InformationSettings:
             ("range_nodes", self.range_nodes, 1),
         )
         for key, value, low in checks:
-            if not (math.isfinite(value) and value >= low):
+            if not (math.isfinite(value) and low <= value <= MAX_LEVEL_VALUE):
                 bound = "> 0" if key == "period_s" else f">= {low:g}"
-                raise InformationError(f"information.{key}: expected a number {bound}, got {value}")
-        for key in ("bias_spots", "drift_per_hour"):
-            if not math.isfinite(getattr(self, key)):
                 raise InformationError(
-                    f"information.{key}: expected a finite number, got {getattr(self, key)}"
+                    f"information.{key}: expected a number {bound} and <= {MAX_LEVEL_VALUE:,},"
+                    f" got {value}"
+                )
+        for key in ("bias_spots", "drift_per_hour"):
+            value = getattr(self, key)
+            if not (math.isfinite(value) and abs(value) <= MAX_LEVEL_VALUE):
+                raise InformationError(
+                    f"information.{key}: expected a number within +-{MAX_LEVEL_VALUE:,},"
+                    f" got {value}"
                 )
 
     @property
@@ -98,12 +106,12 @@ class InformationSettings:
         """The level's name (``exact`` for the defaults): what a sweep keys and records."""
         parts = []
         if self.counter == "noisy":
-            parts.append(f"noisy:{self.noise_spots:g}")
+            parts.append(f"noisy:{_plain(self.noise_spots)}")
         elif self.counter == "delayed":
-            parts.append(f"delayed:{self.period_s:g}")
+            parts.append(f"delayed:{_plain(self.period_s)}")
         elif self.counter == "biased":
-            drift = f"/{self.drift_per_hour:g}" if self.drift_per_hour else ""
-            parts.append(f"biased:{self.bias_spots:g}{drift}")
+            drift = f"/{_plain(self.drift_per_hour)}" if self.drift_per_hour else ""
+            parts.append(f"biased:{_plain(self.bias_spots)}{drift}")
         elif self.counter == "off":
             parts.append("off")
         if self.sensing == "range":
@@ -111,6 +119,11 @@ class InformationSettings:
         elif self.sensing == "aisle":
             parts.append("aisle")
         return "+".join(parts) or DEFAULT_LEVEL
+
+
+def _plain(value: float) -> str:
+    """A number as a label writes it: no exponent (its '+' would split the level)."""
+    return f"{value:.6f}".rstrip("0").rstrip(".")
 
 
 def _number(level: str, text: str, what: str) -> float:

@@ -431,3 +431,35 @@ def test_a_free_list_of_200000_entries_loads(tmp_path):
     )
     scenario = load_scenario(path)
     assert len(scenario.occupancy.free) == len(spots) == 199_600
+
+
+# --- found by an attack pass: levels that did not read back, crowd numbers without a bound ----
+@pytest.mark.parametrize("level", ["noisy:1000000", "biased:-999999/1000000", "delayed:0.000001"])
+def test_an_information_level_reads_back_as_itself(level):
+    from parksim.information import parse_level
+
+    settings = parse_level(level)
+    assert parse_level(settings.level) == settings
+
+
+@pytest.mark.parametrize("level", ["noisy:1e308", "biased:-1e300", "delayed:1e7", "range:10000000"])
+def test_an_information_level_beyond_its_bound_is_one_line(level, capsys, tmp_path):
+    from parksim.cli import main
+
+    out = tmp_path / "i.csv"
+    code = main(["sweep", PAPER_IVA, "--information", level, "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "--information" in err[0] and not out.exists()
+
+
+@pytest.mark.parametrize(
+    "extra", [["--rate", "1e308"], ["--rate", "-5"], ["--duration", "1e9"], ["--workers", "100000"]]
+)
+def test_crowd_numbers_beyond_their_bounds_are_one_line(extra, capsys, tmp_path):
+    from parksim.cli import main
+
+    out = tmp_path / "c.csv"
+    args = ["crowd", PAPER_IVA, "--mix", "guarded=1", *extra]
+    code = main([*args, "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and not out.exists()

@@ -6,6 +6,12 @@ import argparse
 import sys
 
 from parksim.episodes.backend import BACKENDS
+from parksim.scenario.settings import DAY_S, MAX_ARRIVALS_PER_HOUR, MAX_WORKERS
+
+# The same limits as a scenario's [traffic] keys: one arrival every 0.1 s, a day at most.
+MAX_RATE_PER_HOUR = int(MAX_ARRIVALS_PER_HOUR)
+MAX_DURATION_S = int(DAY_S)
+
 
 
 def cmd_crowd(args: argparse.Namespace) -> int:
@@ -20,7 +26,7 @@ def cmd_crowd(args: argparse.Namespace) -> int:
     if args.resume and args.overwrite:
         raise BadInput("--resume and --overwrite: choose one")
     if bool(args.mix) == bool(args.penetration):
-        raise BadInput("give the mixes: --mix (one or more) or --penetration, not both")
+        raise BadInput("give the mixes: one or more --mix, or one --penetration (not both)")
     mixes = (
         [parse_mix(m) for m in args.mix] if args.mix else penetration(args.penetration, args.rest)
     )
@@ -33,8 +39,12 @@ def cmd_crowd(args: argparse.Namespace) -> int:
     occupancies = [float(x) for x in args.occupancy.split(",")]
     if any(not 0 <= o < 1 for o in occupancies):
         raise BadInput("--occupancy: fractions in [0, 1)")
-    if args.rate <= 0 or args.duration <= 0 or args.workers < 1:
-        raise BadInput("--rate and --duration must be > 0, --workers >= 1")
+    if not 0 < args.rate <= MAX_RATE_PER_HOUR:
+        raise BadInput(f"--rate: expected arrivals an hour > 0 and <= {MAX_RATE_PER_HOUR:,}")
+    if not 0 < args.duration <= MAX_DURATION_S:
+        raise BadInput(f"--duration: expected seconds > 0 and <= {MAX_DURATION_S:,} (a day)")
+    if not 1 <= args.workers <= MAX_WORKERS:
+        raise BadInput(f"--workers: expected 1 to {MAX_WORKERS}")
     if not 0 <= args.informed <= 1:
         raise BadInput("--informed: a share in [0, 1]")
     del scenario  # loaded to check it before any episode runs

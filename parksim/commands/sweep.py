@@ -52,9 +52,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise BadInput("--retry-errors: only with --resume")
     check_sweep_args(args)
     plan = _plan(args)
-    print(plan.describe(), file=sys.stderr)
     try:
         check_sweep_outputs(args.out, args.resume, args.overwrite, plots=not args.no_plot)
+        print(plan.describe(), file=sys.stderr)  # only once the outputs are known to be ours
         report = execute(
             plan,
             args.out,
