@@ -13,7 +13,6 @@ MAX_RATE_PER_HOUR = int(MAX_ARRIVALS_PER_HOUR)
 MAX_DURATION_S = int(DAY_S)
 
 
-
 def cmd_crowd(args: argparse.Namespace) -> int:
     from parksim.crowd.mixes import parse_mix, penetration
     from parksim.crowd.plots import plot_cost_by_share

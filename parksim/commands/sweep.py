@@ -43,7 +43,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.outputs import check_sweep_outputs
     from parksim.experiments.preflight import EXIT_FAILED, check_sweep_args
-    from parksim.experiments.store import ResultsError, ResultsWriteFailed
+    from parksim.experiments.store import ResultsError, ResultsWriteFailed, holding_lock
     from parksim.experiments.summary import format_table, write_summary
 
     if args.resume and args.overwrite:
@@ -99,13 +99,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         file=sys.stderr,
     )
     try:
-        summary_path, table = write_summary(args.out)
-        print(format_table(table))
-        written = [Path(args.out), summary_path]
-        if not args.no_plot:
-            from parksim.experiments.plots import plot_results
+        with holding_lock(args.out):  # a sweep started meanwhile on this CSV waits its turn
+            summary_path, table = write_summary(args.out)
+            written = [Path(args.out), summary_path]
+            if not args.no_plot:
+                from parksim.experiments.plots import plot_results
 
-            written += plot_results(args.out)
+                written += plot_results(args.out)
+        print(format_table(table))
     except ResultsError as err:
         print(f"parksim: error: {err}", file=sys.stderr)
         return EXIT_FAILED
@@ -117,14 +118,15 @@ def cmd_plot(args: argparse.Namespace) -> int:
     from parksim.errors import BadInput
     from parksim.experiments.outputs import check_plot_outputs
     from parksim.experiments.plots import plot_results
-    from parksim.experiments.store import ResultsError, read_results
+    from parksim.experiments.store import ResultsError, holding_lock, read_results
     from parksim.experiments.summary import format_table, write_summary
 
     try:
         read_results(args.results)
         check_plot_outputs(args.results)
-        paths = plot_results(args.results)
-        summary_path, table = write_summary(args.results)
+        with holding_lock(args.results):  # never a picture of a CSV a sweep is still writing
+            paths = plot_results(args.results)
+            summary_path, table = write_summary(args.results)
     except ResultsError as err:
         raise BadInput(str(err)) from None
     if args.table:

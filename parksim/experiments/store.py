@@ -13,7 +13,7 @@ import csv
 import io
 import math
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -91,6 +91,25 @@ def acquire_lock(path: str | Path):
             " it to finish, or choose another --out"
         ) from None
     return lock
+
+
+@contextlib.contextmanager
+def holding_lock(path: str | Path) -> Iterator[None]:
+    """Hold the results file's lock for a block (``parksim plot``, a sweep's summary): a
+    picture or summary is never drawn from a CSV another sweep is writing."""
+    try:
+        lock = acquire_lock(path)
+    except ResultsBusy:
+        raise ResultsBusy(
+            f"{path}: another sweep is writing it (it holds {lock_path(path).name}); wait for"
+            " it to finish, then draw it again"
+        ) from None
+    except OSError as err:  # the folder takes no lock file: it takes no picture either
+        raise ResultsError(f"{path}: cannot write beside it ({err.strerror or err})") from None
+    try:
+        yield
+    finally:
+        lock.release()
 
 
 def write_failed(path: Path, err: OSError, rows_kept: str = "") -> ResultsWriteFailed:

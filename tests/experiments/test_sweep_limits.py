@@ -60,6 +60,27 @@ def test_a_second_sweep_on_a_locked_csv_is_refused_and_changes_nothing(small_sce
     assert done.returncode == 0, done.stderr
 
 
+def test_plot_of_a_csv_a_sweep_is_writing_is_refused_and_writes_nothing(small_scenario, tmp_path):
+    out = tmp_path / "busy.csv"
+    _cli("sweep", str(small_scenario), "--strategies", "prudent", "--seeds", "2", "--out", str(out))
+    summary = out.with_name("busy.summary.csv")
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()}
+    lock = acquire_lock(out)  # as a running sweep holds it
+    try:
+        done = _cli("plot", str(out))
+        assert done.returncode == 2, done.stderr
+        assert done.stderr.strip() == (
+            f"parksim: error: {out}: another sweep is writing it (it holds {lock_path(out).name});"
+            " wait for it to finish, then draw it again"
+        )
+        assert {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()} == before
+    finally:
+        lock.release()
+    done = _cli("plot", str(out))
+    assert done.returncode == 0, done.stderr
+    assert summary.exists()
+
+
 def test_two_sweeps_racing_on_one_csv_leave_one_whole_result(small_scenario, tmp_path):
     out = tmp_path / "race.csv"
     script = (
