@@ -9,10 +9,13 @@ Bounds keep every cost finite and every run within what one machine can do.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
+
+from parksim.arrivals import profile_problem
 
 _NOUNS = {
     "int": "an integer",
@@ -23,7 +26,9 @@ _NOUNS = {
     "list[float]": "a list of numbers",
     "point": "a node id, a corner or [x, y]",
     "table": "a table",
+    "rate": "a number",
 }
+MANY_CHOICES = 12  # more names than an error message lists: it shows a few and the count
 _MISSING = dataclasses.MISSING
 
 
@@ -31,7 +36,7 @@ _MISSING = dataclasses.MISSING
 class Knob:
     """One setting: its kind, default (as written in a scenario file), meaning and bounds."""
 
-    kind: str  # int | float | str | bool | list[float] | list[str] | point | table
+    kind: str  # int | float | str | bool | list[float] | list[str] | point | table | rate
     default: Any
     doc: str
     choices: tuple[str, ...] = ()
@@ -41,6 +46,9 @@ class Knob:
 
     def expected(self) -> str:
         """What a value of this knob must be, in words (for error messages)."""
+        if len(self.choices) > MANY_CHOICES:
+            example = self.default if self.default in self.choices else self.choices[0]
+            return f"one of {len(self.choices)} names (e.g. {example})"
         if self.choices:
             return f"one of {', '.join(self.choices)}"
         bounds = []
@@ -48,7 +56,10 @@ class Knob:
             bounds.append(f">= {self.minimum:g}")
         if self.maximum is not None:
             bounds.append(f"<= {self.maximum:g}")
-        return f"{_NOUNS[self.kind]} {' and '.join(bounds)}".strip()
+        noun = f"{_NOUNS[self.kind]} {' and '.join(bounds)}".strip()
+        if self.kind == "rate":  # one rate, or a profile of them (parksim.arrivals)
+            return f"{noun}, or a profile [[start_s, rate], ...] of such rates"
+        return noun
 
 
 def knob(
@@ -109,6 +120,13 @@ def check(spec: Knob, value: Any, fail: Callable[[str], Exception]) -> Any:
             choices = f" (one of {', '.join(spec.choices)})" if spec.choices else ""
             raise fail("a string" + choices)
         if spec.choices and value not in spec.choices:
+            close = difflib.get_close_matches(value, spec.choices, n=1)
+            many = len(spec.choices) > MANY_CHOICES  # not all listed: name the nearest
+            hint = f"; did you mean {close[0]}?" if close and many else ""
+            raise fail(spec.expected() + hint)
+        return value
+    if kind == "bool":
+        if not isinstance(value, bool):
             raise fail(spec.expected())
         return value
     if kind == "list[str]":
@@ -138,6 +156,13 @@ def check(spec: Knob, value: Any, fail: Callable[[str], Exception]) -> Any:
         if not isinstance(value, dict):
             raise fail(spec.expected())
         return value
+    if kind == "rate":
+        if not isinstance(value, list):
+            return float(number(value, False))
+        problem = profile_problem(value)
+        if problem is not None:
+            raise fail(f"a profile [[start_s, rate], ...] ({problem})")
+        return tuple((float(start), float(number(rate, False))) for start, rate in value)
     raise AssertionError(kind)
 
 

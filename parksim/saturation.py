@@ -45,6 +45,7 @@ def traffic_warnings(arrivals_per_hour: float, stay_mean_s: float, spots: int, o
 
 def scenario_warnings(scenario, occupied_fraction: float | None = None) -> list[str]:
     """:func:`traffic_warnings` for a scenario (at its own occupancy, or the fraction given)."""
+    from parksim.arrivals import peak
     from parksim.occupancy import free_spot_count
 
     if occupied_fraction is not None:
@@ -52,4 +53,5 @@ def scenario_warnings(scenario, occupied_fraction: float | None = None) -> list[
     lot = scenario.lot()
     occupied = lot.n_spots - free_spot_count(lot, scenario.occupancy)
     t = scenario.traffic
-    return traffic_warnings(t.arrivals_per_hour, t.stay_mean_s, lot.n_spots, occupied)
+    # a profile is judged at its peak: the hour the entrance and the lot must take
+    return traffic_warnings(peak(t.arrivals_per_hour), t.stay_mean_s, lot.n_spots, occupied)

@@ -86,3 +86,56 @@ def test_a_profile_ending_at_zero_stops_the_clock():
 def test_bad_profiles_are_named(pairs, words):
     problem = profile_problem(pairs)
     assert problem is not None and words in problem
+
+
+def test_the_shipped_morning_peak_reads_as_a_profile():
+    from parksim.scenario import load_scenario
+    from tests.conftest import SCENARIOS
+
+    sc = load_scenario(SCENARIOS / "morning_peak.toml")
+    assert sc.traffic.arrivals_per_hour == ((0.0, 120.0), (300.0, 480.0), (1200.0, 180.0))
+    assert rate_at(sc.traffic.arrivals_per_hour, sc.traffic.warmup_s) == 480.0  # the rush
+
+
+@pytest.mark.parametrize(
+    "value, words",
+    [
+        ("[[60, 10]]", "start at 0"),
+        ("[[0, 10], [0, 5]]", "increase"),
+        ('"x"', "profile"),
+        ("[[0, 10], [60, 99999]]", "<= 36000"),
+    ],
+)
+def test_a_bad_profile_is_one_line_and_exit_2(tmp_path, capsys, value, words):
+    from parksim.cli import main
+
+    path = tmp_path / "bad.toml"
+    path.write_text(f"[layout]\nrows = 2\ncolumns = 4\n[traffic]\narrivals_per_hour = {value}\n")
+    assert main(["run", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "traffic.arrivals_per_hour" in err[0] and words in err[0], err
+
+
+def test_the_saturation_warnings_judge_a_profile_at_its_peak():
+    from dataclasses import replace
+
+    from parksim.saturation import scenario_warnings
+    from parksim.scenario import load_scenario
+    from tests.conftest import SCENARIOS
+
+    sc = load_scenario(SCENARIOS / "morning_peak.toml")
+    assert scenario_warnings(sc) == []  # 480/h x 1800 s = 240 cars on 300 spots
+    rush = ((0.0, 120.0), (300.0, 900.0), (1200.0, 180.0))  # 450 cars at the peak
+    warned = scenario_warnings(replace(sc, traffic=replace(sc.traffic, arrivals_per_hour=rush)))
+    assert len(warned) == 1 and warned[0].startswith("900 arrivals/h") and "saturates" in warned[0]
+
+
+def test_a_population_refuses_a_profile_in_one_line(tmp_path, capsys):
+    from parksim.cli import main
+    from tests.conftest import SCENARIOS
+
+    out = tmp_path / "crowd.csv"
+    args = ["crowd", str(SCENARIOS / "morning_peak.toml"), "--mix", "guarded", "--seeds", "1"]
+    assert main([*args, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "expected one rate" in err[0] and not out.exists(), err

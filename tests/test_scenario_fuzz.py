@@ -179,6 +179,8 @@ WRONG_FOR = {  # a value of the wrong type for each kind of key
     "list[float]": ["x", 3, ["a"]],
     "point": [5, True, [1.0], [1.0, 2.0, 3.0], ["a", "b"]],
     "table": [3, "x", [1]],
+    "bool": [1, "true", 0.5, [True]],
+    "rate": ["x", True, {"a": 1}, [1.0], [[60, 1.0]], [[0, -1.0]], [[0, 1.0], [0, 2.0]]],
 }
 
 

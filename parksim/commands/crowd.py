@@ -18,6 +18,7 @@ def cmd_crowd(args: argparse.Namespace) -> int:
     from parksim.crowd.plots import plot_cost_by_share
     from parksim.crowd.summary import read_crowd, summarise_crowd, summary_path
     from parksim.crowd.sweep import CrowdEpisode, run_crowd_sweep, timeline_path
+    from parksim.episodes.engine import check_one_rate
     from parksim.errors import BadInput
     from parksim.planners import strategy
     from parksim.scenario import load_scenario, parse_seeds
@@ -34,6 +35,7 @@ def cmd_crowd(args: argparse.Namespace) -> int:
             if args.backend not in strategy(name).backends:
                 raise BadInput(f"{name} runs on {', '.join(strategy(name).backends)} only")
     scenario = load_scenario(args.scenario)
+    check_one_rate(scenario)
     seeds = parse_seeds(args.seeds)
     occupancies = [float(x) for x in args.occupancy.split(",")]
     if any(not 0 <= o < 1 for o in occupancies):

@@ -15,6 +15,7 @@ from parksim.crowd.settings import SearcherSettings
 from parksim.episodes.backend import Searcher, searchers
 from parksim.episodes.backend import backend as backend_named
 from parksim.episodes.recorder import EpisodeFacts, record
+from parksim.errors import InputError
 from parksim.planners import strategy as strategy_spec
 from parksim.record import EpisodeResult
 from parksim.scenario import Scenario
@@ -94,6 +95,15 @@ def informed_traffic(scenario: Scenario, population: SearcherSettings) -> Scenar
     return replace(scenario, traffic=replace(traffic, arrivals_per_hour=rate))
 
 
+def check_one_rate(scenario: Scenario) -> None:
+    """A population's arrival clocks run at one rate: refuse a profile in one line."""
+    if not isinstance(scenario.traffic.arrivals_per_hour, (int, float)):
+        raise InputError(
+            f"{scenario.source}: traffic.arrivals_per_hour: expected one rate for a population"
+            " of searchers (parksim crowd), got a profile"
+        )
+
+
 def run_population(
     scenario: Scenario,
     population: SearcherSettings,
@@ -103,6 +113,7 @@ def run_population(
     **options,
 ) -> PopulationResult:
     """One episode of a population of searching vehicles beside the background traffic."""
+    check_one_rate(scenario)
     impl = backend_named(backend)
     for name in population.strategies:
         strategy_spec(name, backend)

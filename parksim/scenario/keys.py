@@ -12,7 +12,7 @@ def keys_table() -> str:
         lines.append(f"[{section}]" if section else "(top level)")
         for key, spec in keys.items():
             default = "required" if spec.required else f"default {spec.default!r}"
-            ruled = spec.kind in ("int", "float") or spec.choices
+            ruled = spec.kind in ("int", "float", "rate") or spec.choices
             rule = f" Must be {spec.expected()}." if ruled else ""
             lines.append(f"  {key:<28} {spec.kind:<11} {default}. {spec.doc}{rule}")
         lines.append("")

@@ -13,6 +13,7 @@ from parksim.planners import PlannerSettings, strategy_names
 from parksim.safety import UnsafeInput, check_name, decode_text, load_toml
 from parksim.scenario.domain import check_traffic, resolve_layout, resolve_occupancy
 from parksim.scenario.model import Scenario, lot_for, sumo_lot_for
+from parksim.scenario.reroute import RerouteSettings
 from parksim.scenario.schema import SCHEMA, ScenarioError, fail, read_section
 from parksim.scenario.seeds import parse_seeds
 from parksim.scenario.settings import EpisodeSettings, SweepSpec, TrafficSettings
@@ -110,6 +111,7 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
         description=top["description"],
         raw=data,
         network=network,
+        reroute=RerouteSettings(**read_section(source, data, "reroute")),
     )
 
 

@@ -13,6 +13,7 @@ from parksim.lot import Layout, Lot, build_lot
 from parksim.lot.sumo_net import NetworkSpec, SumoLot, read_sumo_lot
 from parksim.planners import SOLVERS, PlannerSettings
 from parksim.planners.base import PlanContext
+from parksim.scenario.reroute import RerouteSettings
 from parksim.scenario.schema import ScenarioError
 from parksim.scenario.settings import EpisodeSettings, OccupancySpec, SweepSpec, TrafficSettings
 
@@ -34,6 +35,7 @@ class Scenario:
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False)
     network: NetworkSpec | None = None  # a SUMO network instead of the layout's rectangle
     information: InformationSettings = InformationSettings()  # the searchers' view
+    reroute: RerouteSettings = RerouteSettings()  # SUMO's own search (sumo-reroute)
 
     def lot(self) -> Lot:
         if self.network is not None:

@@ -16,6 +16,7 @@ from parksim.errors import InputError
 from parksim.knobs import Knob, check, knobs_of
 from parksim.lot import Layout
 from parksim.planners import PlannerSettings, strategy_names
+from parksim.scenario.reroute import RerouteSettings
 from parksim.scenario.settings import (
     EpisodeSettings,
     NetworkSettings,
@@ -49,6 +50,7 @@ SCHEMA: dict[str, dict[str, Knob]] = {
     "planner": {"strategy": STRATEGY, **knobs_of(PlannerSettings)},
     "episode": knobs_of(EpisodeSettings),
     "traffic": knobs_of(TrafficSettings),
+    "reroute": knobs_of(RerouteSettings),
     "sweep": knobs_of(SweepSpec),
 }
 

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from parksim.arrivals import Rate
+from parksim.emission_classes import DEFAULT_EMISSION_CLASS, EMISSION_CLASSES
 from parksim.knobs import knob
 from parksim.lot import MAX_COLUMNS, MAX_ROWS
 
@@ -58,7 +60,7 @@ class OccupancySpec:
 
 @dataclass(frozen=True)
 class EpisodeSettings:
-    """When an episode ends and how fast the ego drives."""
+    """When an episode ends, and the ego's car: its speed and emission class."""
 
     max_cycles: int = knob(
         "int",
@@ -91,16 +93,26 @@ class EpisodeSettings:
         minimum=0,
         maximum=DAY_S,
     )
+    emission_class: str = knob(
+        "str",
+        DEFAULT_EMISSION_CLASS,
+        "SUMO: the searching vehicles' emission class, for co2_g and fuel_g (SUMO's default"
+        " passenger car; any class SUMO 1.28 lists, as in parksim/emission_classes.py, e.g."
+        " HBEFA4/PC_diesel_Euro-6d).",
+        choices=EMISSION_CLASSES,
+    )
 
 
 @dataclass(frozen=True)
 class TrafficSettings:
     """The background traffic of the SUMO backend."""
 
-    arrivals_per_hour: float = knob(
-        "float",
+    arrivals_per_hour: Rate = knob(
+        "rate",
         0.0,
-        "SUMO: Poisson rate of background arrivals.",
+        "SUMO: Poisson rate of background arrivals per hour; or a profile [[start_s, rate],"
+        " ...]: each rate from its start (simulated s from the episode's start, warm-up"
+        " included; the first at 0) until the next start.",
         minimum=0,
         maximum=MAX_ARRIVALS_PER_HOUR,
     )

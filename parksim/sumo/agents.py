@@ -406,8 +406,7 @@ class RerouteAgent(SumoAgent):
 
     def begin(self) -> None:
         veh, vid = self.api.vehicle, self.vehicle
-        # the [reroute] tuning, once the scenario declares it (SUMO's defaults until then)
-        reroute.apply(self.api, vid, getattr(self.world.scenario, "reroute", None))
+        reroute.apply(self.api, vid, self.world.scenario.reroute)  # the [reroute] tuning
         veh.setRoute(vid, list(self._first_route))
         veh.setParkingAreaStop(vid, self._first_area, duration=self.park_duration)
         self.target_area = self._first_area

@@ -43,7 +43,6 @@ from parksim.sumo.user_net import UserNetMap, user_net_files
 REROUTE = "sumo-reroute"
 SEARCHER_TYPE = "ego"
 SEARCHER_ROUTE = "ego_start"
-DEFAULT_EMISSION_CLASS = "HBEFA4/PC_petrol_Euro-4"  # SUMO 1.28's default passenger car
 # With many cars on the lot's one-lane, two-way connectors, two cars that both wait for the
 # other inside a junction would stand there for ever (teleporting is off): after standing this
 # long a junction blocker is ignored, as SUMO allows (``--ignore-junction-blocker``).
@@ -78,11 +77,11 @@ class SumoWorld:
         scenario: Scenario,
         traffic: Traffic,
         door_xy: tuple[float, float],
-        emission_class: str = DEFAULT_EMISSION_CLASS,
+        emission_class: str | None = None,
     ) -> None:
         self.api, self.netmap, self.scenario, self.traffic = api, netmap, scenario, traffic
         self.door_xy = door_xy
-        self.emission_class = emission_class
+        self.emission_class = emission_class or scenario.episode.emission_class
         self.step_length = api.simulation.getDeltaT()
         self.lot = netmap.lot
         self.errors = sumo_errors(api)
@@ -185,7 +184,7 @@ class SumoWorld:
 def tuned_rerouter(scenario: Scenario, netmap: NetMap, stack: ExitStack) -> bool | Path:
     """The rerouter file of a ``sumo-reroute`` run: the net's own (True), or one written for
     this run (in a folder removed with it) when the scenario makes the areas visible."""
-    if not reroute.visible(getattr(scenario, "reroute", None)):
+    if not reroute.visible(scenario.reroute):
         return True
     folder = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="parksim-rerouter-")))
     path = folder / "visible.rerouter.add.xml"
@@ -221,9 +220,9 @@ class SumoBackend:
         ``on_decision(agent, knowledge)`` and ``on_booked(agent, spot)`` are called at every
         decision and booking (for tests and instrumentation), ``on_decided(agent, knowledge,
         decision)`` with each planner decision (the decision log); ``agent.world`` is the running
-        simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default
-        :data:`DEFAULT_EMISSION_CLASS`). ``sumo_output``: SUMO's own outputs of the episode
-        and further SUMO options (:mod:`parksim.sumo.outputs`).
+        simulation. ``emission_class`` is the searching vehicles' SUMO emission class (default:
+        the scenario's ``episode.emission_class``). ``sumo_output``: SUMO's own outputs of the
+        episode and further SUMO options (:mod:`parksim.sumo.outputs`).
         """
         if not traffic:
             scenario = replace(scenario, traffic=replace(scenario.traffic, arrivals_per_hour=0.0))
@@ -252,7 +251,7 @@ class SumoBackend:
                 api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting and netmap.twins
             )
             world = SumoWorld(
-                api, netmap, scenario, bg, door, emission_class or DEFAULT_EMISSION_CLASS
+                api, netmap, scenario, bg, door, emission_class or scenario.episode.emission_class
             )
             agents: list[SumoAgent] = []
             for searcher in searchers:

@@ -102,13 +102,13 @@ def export_episode(
     unless ``copy_net`` is False: then only the demand and the ``.sumocfg`` are written, beside
     a net already there, as ``parksim build-nets`` does for ``sumo_nets/``)."""
     from parksim.episode import run_episode
-    from parksim.sumo.backend import DEFAULT_EMISSION_CLASS, network_of
+    from parksim.sumo.backend import network_of
 
     folder = Path(out)
     if copy_net and folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
         raise ExportError(f"{folder}: exists and is not an empty folder; choose another --out")
     name = strategy or scenario.strategy
-    emission = emission_class or DEFAULT_EMISSION_CLASS
+    emission = emission_class or scenario.episode.emission_class
     with tempfile.TemporaryDirectory(prefix="parksim-export-") as tmp:
         outputs = SumoOutputs(Path(tmp), ("vehroutes",), ("--vehroute-output.last-route", "true"))
         record = run_episode(
