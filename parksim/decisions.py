@@ -13,7 +13,7 @@ import csv
 import importlib.util
 import json
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -53,6 +53,13 @@ class DecisionRow:
     park_cost: float
     choice: str  # "park", the next node, "lap" (a lap done), or "area <id>" (sumo-reroute)
     approximate: bool
+
+
+# the column types, from the row's declaration (the Parquet file's schema)
+_COLUMN_TYPES = {
+    f.name: {"int": int, "float": float, "str": str, "bool": bool}[str(f.type)]
+    for f in fields(DecisionRow)
+}
 
 
 def _number(v: float | None) -> float | str | None:
@@ -148,8 +155,9 @@ class DecisionLog:
             import pyarrow as pa
             import pyarrow.parquet as pq
 
-            table = pa.Table.from_pylist(rows) if rows else pa.table({c: [] for c in COLUMNS})
-            pq.write_table(table, out)
+            types = {int: pa.int64(), float: pa.float64(), str: pa.string(), bool: pa.bool_()}
+            schema = pa.schema([(c, types[t]) for c, t in _COLUMN_TYPES.items()])
+            pq.write_table(pa.Table.from_pylist(rows, schema=schema), out)  # typed, even empty
             return out
         with out.open("w", newline="") as fh:
             writer = csv.DictWriter(fh, fieldnames=COLUMNS)

@@ -11,6 +11,7 @@ import pytest
 
 import parksim
 from parksim.cli import main
+from parksim.decisions import COLUMNS
 from tests.conftest import SCENARIOS
 
 PAPER_IVA = SCENARIOS / "paper_iva.toml"
@@ -76,15 +77,48 @@ def test_cli_refuses_to_overwrite_without_consent(tmp_path: Path, capsys):
     assert _rows(out)[-1]["choice"] == "park"
 
 
-def test_parquet(tmp_path: Path, capsys):
-    out = tmp_path / "d.parquet"
-    code = main(["run", str(PAPER_IVA), "--decisions", str(out)])
-    if importlib.util.find_spec("pyarrow") is None:
-        err = capsys.readouterr().err.strip().splitlines()
-        assert code == 2 and len(err) == 1 and "pyarrow" in err[0] and not out.exists()
-        return
+@pytest.mark.parametrize("strategy, backend", [("guarded", "graph"), ("sumo-reroute", "sumo")])
+def test_parquet_holds_the_rows_of_the_csv(tmp_path: Path, strategy: str, backend: str):
+    pytest.importorskip("pyarrow")  # the test extra installs it
     import pandas as pd
 
-    assert code == 0
-    frame = pd.read_parquet(out)
-    assert frame["choice"].iloc[-1] == "park"
+    csv_out, parquet_out = tmp_path / "d.csv", tmp_path / "d.parquet"
+    for out in (csv_out, parquet_out):
+        parksim.run(PAPER_IVA, strategy=strategy, seed=2, backend=backend, decisions=out)
+    from_parquet = pd.read_parquet(parquet_out)
+    from_csv = pd.read_csv(csv_out, dtype={"node": str, "choice": str, "vehicle": str})
+    assert list(from_parquet.columns) == list(from_csv.columns) == list(COLUMNS)
+    assert len(from_parquet) > 1
+    pd.testing.assert_frame_equal(from_parquet, from_csv, check_dtype=False)
+    assert str(from_parquet["approximate"].dtype) == "bool"
+    assert str(from_parquet["seed"].dtype) == "int64"
+
+
+def test_parquet_without_pyarrow_is_one_line_and_exit_2(tmp_path: Path, capsys, monkeypatch):
+    out = tmp_path / "d.parquet"
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "pyarrow" else real(name, *a)
+    )
+    assert main(["run", str(PAPER_IVA), "--decisions", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "pyarrow" in err[0] and not out.exists()
+
+
+def test_the_columns_are_the_rows_fields():
+    from parksim.decisions import _COLUMN_TYPES
+
+    assert tuple(_COLUMN_TYPES) == COLUMNS
+
+
+def test_the_pinned_pyarrow_matches_libsumos_arrow():
+    """libsumo prints a warning on import beside any other pyarrow (into a --json's stdout)."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("pyarrow")
+    pytest.importorskip("libsumo")
+    done = subprocess.run(
+        [sys.executable, "-c", "import libsumo"], capture_output=True, text=True, check=True
+    )
+    assert done.stdout == "" and "pyarrow" not in done.stderr
