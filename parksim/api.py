@@ -113,40 +113,24 @@ def _source_path(scenario: Any) -> Path:
     return path
 
 
-def plan(
-    scenario: Any,
-    strategies: Sequence[str] | str | None = None,
-    seeds: str | int | Sequence[int] | None = None,
-    occupancy: Sequence[float] | str | None = None,
-    backend: str | None = None,
-    workers: int | None = None,
-    solver: str | None = None,
-    scheduler: str | None = None,
-    batch_size: int | None = None,
-    options: dict[str, Any] | None = None,
-    information: str | None = None,
-) -> SweepPlan:
-    """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given;
-    ``options`` go to every episode's backend (e.g. ``sumo_output``); ``information``: the
-    levels the searchers are told, e.g. ``"exact,off,noisy:5,aisle"``."""
+def plan(scenario: Any, **settings: Any) -> SweepPlan:
+    """The sweep of the scenario's ``[sweep]`` section, each setting overridden when given.
+
+    The one place a sweep plan is built (``parksim sweep`` and :func:`sweep` come here). The
+    settings are :func:`parksim.experiments.plan.plan_sweep`'s, by name: ``strategies``,
+    ``seeds`` (also a list of seeds), ``occupancy`` (``occupancies`` there), ``backend``,
+    ``workers``, ``solver``, ``scheduler``, ``batch_size``, ``options`` (to every episode's
+    backend, e.g. ``sumo_output``) and ``information`` (the levels the searchers are told, e.g.
+    ``"exact,off,noisy:5,aisle"``).
+    """
     from parksim.experiments.plan import plan_sweep
     from parksim.experiments.preflight import check_plan
 
+    seeds = settings.pop("seeds", None)
     if seeds is not None and not isinstance(seeds, (str, int)):
         seeds = ",".join(str(int(s)) for s in seeds)
-    planned = plan_sweep(
-        _source_path(scenario),
-        strategies=strategies,
-        seeds=seeds,
-        occupancies=occupancy,
-        backend=backend,
-        workers=workers,
-        scheduler=scheduler,
-        solver=solver,
-        batch_size=batch_size,
-        options=options,
-        information=information,
-    )
+    occupancy = settings.pop("occupancy", None)
+    planned = plan_sweep(_source_path(scenario), seeds=seeds, occupancies=occupancy, **settings)
     check_plan(planned)
     return planned
 
@@ -218,33 +202,27 @@ def execute(
 
 def sweep(
     scenario: Any,
-    strategies: Sequence[str] | str | None = None,
-    seeds: str | int | Sequence[int] | None = None,
-    occupancy: Sequence[float] | str | None = None,
-    backend: str | None = None,
-    workers: int | None = None,
-    solver: str | None = None,
+    *,
     out: str | Path | None = None,
     overwrite: bool = False,
     progress: bool = False,
     sumo_output: str | Sequence[str] | None = None,
     sumo_args: str | Sequence[str] | None = None,
-    information: str | None = None,
+    **settings: Any,
 ) -> pd.DataFrame:
     """Strategies x occupancies x seeds: one row per episode, the sweep CSV's columns.
 
-    Settings not given come from the scenario's ``[sweep]`` section. With ``out`` the CSV is
-    also written there (refused if it exists, unless ``overwrite``); without, it lives in a
-    temporary folder only. ``sumo_output`` (e.g. ``"tripinfo,stops"``, needs ``out``) writes
-    SUMO's own outputs of every episode into ``NAME.sumo/`` beside the CSV; ``sumo_args`` are
-    further SUMO options. ``information`` (e.g. ``"exact,off,aisle"``) sweeps what the searchers
-    are told.
+    ``settings`` are :func:`plan`'s (``strategies``, ``seeds``, ``occupancy``, ``backend``,
+    ``workers``, ``solver``, ``information``, ...); those not given come from the scenario's
+    ``[sweep]`` section. With ``out`` the CSV is also written there (refused if it exists,
+    unless ``overwrite``); without, it lives in a temporary folder only. ``sumo_output`` (e.g.
+    ``"tripinfo,stops"``, needs ``out``) writes SUMO's own outputs of every episode into
+    ``NAME.sumo/`` beside the CSV; ``sumo_args`` are further SUMO options. ``information``
+    (e.g. ``"exact,off,aisle"``) sweeps what the searchers are told.
     """
     from parksim.experiments.store import read_results
 
-    sweep_plan = plan(
-        scenario, strategies, seeds, occupancy, backend, workers, solver, information=information
-    )
+    sweep_plan = plan(scenario, **settings)
     if sumo_output or sumo_args:
         if out is None and sumo_output:
             raise InputError("sumo_output: give out= too (the outputs go beside the CSV)")
