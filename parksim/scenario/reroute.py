@@ -50,7 +50,7 @@ class RerouteSettings:
         "float",
         100.0,
         "sumo-reroute: parking.frustration, reroutes after which unseen areas are guessed"
-        " full (their guessed occupancy rises with each reroute; SUMO: 100).",
+        " full, their guessed occupancy rising with each reroute (SUMO: 100).",
         minimum=0.001,
         maximum=MAX_REROUTES,
     )

@@ -416,7 +416,8 @@ def rerouter_xml(netmap: NetMap, visible: bool = False) -> str:
     ]
     for area in netmap.all_areas:
         lines.append(
-            f'            <parkingAreaReroute id="{area}" visible="{str(visible).lower()}"/>'
+            f"            <parkingAreaReroute id={quoteattr(area)}"
+            f' visible="{str(visible).lower()}"/>'
         )
     lines += ["        </interval>", "    </rerouter>", "</additional>"]
     return "\n".join(lines) + "\n"

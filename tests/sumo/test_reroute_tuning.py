@@ -45,3 +45,22 @@ def test_visible_areas_send_the_ego_straight_to_a_free_one(inline):
     assert blind.outcome == shown.outcome == "parked"
     assert shown.replans == 1 < blind.replans
     assert shown.drive_m < blind.drive_m
+
+
+def test_parksim_keys_lists_sumos_parameters_with_sumos_defaults(capsys):
+    from parksim.cli import main
+
+    assert main(["keys"]) == 0
+    out = capsys.readouterr().out
+    section = out[out.index("[reroute]") :].split("\n\n")[0]
+    for key, param, default in [
+        ("memory_s", "parking.memory", "600"),
+        ("anywhere", "parking.anywhere", "-1"),
+        ("frustration", "parking.frustration", "100"),
+        ("knowledge", "parking.knowledge", "0"),
+        ("distanceto_weight", "parking.distanceto.weight", "1"),
+        ("timefrom_weight", "parking.timefrom.weight", "0"),
+    ]:
+        line = next(li for li in section.splitlines() if li.split()[0] == key)
+        assert param in line and f"(SUMO: {default})" in line, line
+    assert "visible" in section and "default False" in section
