@@ -40,13 +40,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from parksim.errors import InputError
+from parksim.streams import INFORMATION_STREAM
 
 COUNTER_MODES = ("exact", "off", "noisy", "delayed", "biased")
 SENSING_MODES = ("adjacent", "range", "aisle")
 # Every level's number stays within this (spots, seconds, nodes): far beyond any lot, and small
 # enough to print without an exponent, so a level's label reads back as the same level.
 MAX_LEVEL_VALUE = 1_000_000
-INFORMATION_STREAM = 4  # the searchers' counter noise (occupancy 1, planner 2, traffic 3)
 DEFAULT_LEVEL = "exact"
 
 

@@ -1,8 +1,9 @@
 """Random streams of an episode: one independent generator per purpose, all from the seed.
 
-The occupancy draw, the planners' draws and the SUMO background traffic each use their own
-stream, so that a strategy drawing more numbers never changes what the others see (paired
-comparison across strategies and backends).
+The occupancy draw, the planners' draws, the background traffic, a crowd's arrivals and the
+searchers' counter noise each use their own stream, so that a strategy drawing more numbers never
+changes what the others see (paired comparison across strategies and backends). Every stream
+number is declared here, once, so that no two purposes share one.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ import numpy as np
 OCCUPANCY_STREAM = 1
 PLANNER_STREAM = 2
 TRAFFIC_STREAM = 3
+POPULATION_STREAM = 4  # a crowd's arrivals: [seed, 4, which] (parksim.crowd.arrivals)
+INFORMATION_STREAM = 5  # a searcher's counter noise: [seed, 5, searcher] (parksim.information)
 
 
 def stream(seed: int, which: int) -> np.random.Generator:

@@ -17,8 +17,8 @@ import numpy as np
 
 from parksim.crowd.settings import SearcherSettings
 from parksim.scenario import TrafficSettings
+from parksim.streams import POPULATION_STREAM
 
-POPULATION_STREAM = 4  # beside parksim.occupancy's OCCUPANCY, PLANNER and TRAFFIC streams
 CLOCK, STRATEGY, STAY, BACKGROUND_CLOCK, BACKGROUND_STAY = 0, 1, 2, 3, 4
 VEHICLE_PREFIX = "v"  # background cars are p..., a..., s...: searchers must not be
 BACKGROUND_PREFIX = "b"  # the background drivers that search
