@@ -40,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from parksim.errors import InputError
+from parksim.knobs import check_fields, knob
 from parksim.streams import INFORMATION_STREAM
 
 COUNTER_MODES = ("exact", "off", "noisy", "delayed", "biased")
@@ -47,6 +48,7 @@ SENSING_MODES = ("adjacent", "range", "aisle")
 # Every level's number stays within this (spots, seconds, nodes): far beyond any lot, and small
 # enough to print without an exponent, so a level's label reads back as the same level.
 MAX_LEVEL_VALUE = 1_000_000
+MIN_PERIOD_S = 1e-6  # the finest period a level names (its label keeps six decimals)
 DEFAULT_LEVEL = "exact"
 
 
@@ -56,46 +58,65 @@ class InformationError(InputError):
 
 @dataclass(frozen=True)
 class InformationSettings:
-    """The searchers' view: a counter model and a sensing model (defaults: the paper)."""
+    """The searchers' view: a counter model and a sensing model (defaults: the paper).
 
-    counter: str = "exact"
-    noise_spots: float = 0.0  # noisy: sd of each reading's error, in spots
-    period_s: float = 60.0  # delayed: seconds between refreshes of the display
-    bias_spots: float = 0.0  # biased: the reading's offset at entry, in spots
-    drift_per_hour: float = 0.0  # biased: how much the offset grows per hour
-    sensing: str = "adjacent"
-    range_nodes: int = 1  # range: nodes sensed ahead along the aisle
+    The scenario's ``[information]`` section. Each key applies to its own model only
+    (``noise_spots`` to ``noisy``, ``period_s`` to ``delayed``, ``bias_spots`` and
+    ``drift_per_hour`` to ``biased``, ``range_nodes`` to ``range``); the others ignore it.
+    """
+
+    counter: str = knob(
+        "str",
+        "exact",
+        "What the lot's counter shows a searcher: exact (the paper), off (no counter: the"
+        " capacity), noisy, delayed or biased.",
+        choices=COUNTER_MODES,
+    )
+    noise_spots: float = knob(
+        "float",
+        0.0,
+        "noisy: sd of each reading's normal error, in spots (rounded; the searcher's own stream).",
+        minimum=0,
+        maximum=MAX_LEVEL_VALUE,
+    )
+    period_s: float = knob(
+        "float",
+        60.0,
+        "delayed: seconds of the searcher's time between refreshes of the display.",
+        minimum=MIN_PERIOD_S,
+        maximum=MAX_LEVEL_VALUE,
+    )
+    bias_spots: float = knob(
+        "float",
+        0.0,
+        "biased: the reading's offset at entry, in spots (rounded).",
+        minimum=-MAX_LEVEL_VALUE,
+        maximum=MAX_LEVEL_VALUE,
+    )
+    drift_per_hour: float = knob(
+        "float",
+        0.0,
+        "biased: how much the offset grows per hour of the searcher's time, in spots.",
+        minimum=-MAX_LEVEL_VALUE,
+        maximum=MAX_LEVEL_VALUE,
+    )
+    sensing: str = knob(
+        "str",
+        "adjacent",
+        "Which spots a searcher senses: adjacent (the node it is at: the paper), range (also"
+        " range_nodes nodes ahead along the aisle) or aisle (the whole aisle on entering it).",
+        choices=SENSING_MODES,
+    )
+    range_nodes: int = knob(
+        "int",
+        1,
+        "range: nodes sensed ahead along the aisle.",
+        minimum=1,
+        maximum=MAX_LEVEL_VALUE,
+    )
 
     def __post_init__(self) -> None:
-        if self.counter not in COUNTER_MODES:
-            raise InformationError(
-                f"information.counter: expected one of {', '.join(COUNTER_MODES)},"
-                f" got {self.counter!r}"
-            )
-        if self.sensing not in SENSING_MODES:
-            raise InformationError(
-                f"information.sensing: expected one of {', '.join(SENSING_MODES)},"
-                f" got {self.sensing!r}"
-            )
-        checks = (
-            ("noise_spots", self.noise_spots, 0.0),
-            ("period_s", self.period_s, 1e-9),
-            ("range_nodes", self.range_nodes, 1),
-        )
-        for key, value, low in checks:
-            if not (math.isfinite(value) and low <= value <= MAX_LEVEL_VALUE):
-                bound = "> 0" if key == "period_s" else f">= {low:g}"
-                raise InformationError(
-                    f"information.{key}: expected a number {bound} and <= {MAX_LEVEL_VALUE:,},"
-                    f" got {value}"
-                )
-        for key in ("bias_spots", "drift_per_hour"):
-            value = getattr(self, key)
-            if not (math.isfinite(value) and abs(value) <= MAX_LEVEL_VALUE):
-                raise InformationError(
-                    f"information.{key}: expected a number within +-{MAX_LEVEL_VALUE:,},"
-                    f" got {value}"
-                )
+        check_fields(self, "information", InformationError)
 
     @property
     def counter_known(self) -> bool:
@@ -163,7 +184,7 @@ def parse_level(text: str) -> InformationSettings:
         if name == "noisy":
             fields["noise_spots"] = _number(part, arg, "a spread in spots >= 0")
         elif name == "delayed":
-            fields["period_s"] = _number(part, arg, "a period in seconds > 0")
+            fields["period_s"] = _number(part, arg, f"a period in seconds >= {MIN_PERIOD_S:g}")
         elif name == "biased":
             bias, _, drift = arg.partition("/")
             fields["bias_spots"] = _number(part, bias, "a bias in spots")

@@ -232,8 +232,10 @@ def plan_sweep(
         occ = (realised_occupancy(scenario),)
     else:
         occ = parse_occupancies(occupancies if occupancies is not None else spec.occupancy)
-    if information is None:
-        levels: tuple[str, ...] = (scenario.information.level,)
+    if information is None and spec.information:  # [sweep] information, checked on loading
+        levels: tuple[str, ...] = tuple(s.level for s in parse_levels(",".join(spec.information)))
+    elif information is None:
+        levels = (scenario.information.level,)
     else:
         try:
             levels = tuple(s.level for s in parse_levels(information))

@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from parksim.costs import CostSettings, build_costs
+from parksim.information import InformationError, InformationSettings, parse_level
 from parksim.lot.sumo_net import NetworkError, NetworkSpec, spec_of
 from parksim.planners import PlannerSettings, strategy_names
 from parksim.safety import UnsafeInput, check_name, decode_text, load_toml
@@ -76,6 +77,7 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
         parse_seeds(sweep_raw["seeds"])  # lazy: a huge range costs nothing to check
     except ValueError as err:
         raise ScenarioError(f"{source}: sweep.seeds: {err}") from None
+    check_levels(source, sweep_raw["information"])
     traffic = TrafficSettings(**read_section(source, data, "traffic"))
     check_traffic(source, traffic, lot)
     if not digest:
@@ -106,13 +108,29 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
             occupancy=sweep_raw["occupancy"],
             backend=sweep_raw["backend"],
             workers=sweep_raw["workers"],
+            information=sweep_raw["information"],
         ),
         digest=digest,
         description=top["description"],
         raw=data,
         network=network,
         reroute=RerouteSettings(**read_section(source, data, "reroute")),
+        information=InformationSettings(**read_section(source, data, "information")),
     )
+
+
+def check_levels(source: str, levels: tuple[str, ...]) -> None:
+    """``[sweep] information``: every entry a level ``--information`` takes, each once."""
+    seen: set[str] = set()
+    for text in levels:
+        try:
+            level = parse_level(text).level
+        except InformationError as err:  # "--information: ...": the same problem, in the file
+            problem = str(err).removeprefix("--information: ")
+            raise ScenarioError(f"{source}: sweep.information: {problem}") from None
+        if level in seen:
+            raise fail(source, "sweep", "information", "each level once", text)
+        seen.add(level)
 
 
 # A network scenario's ``layout`` field: unused, so that every scenario has one

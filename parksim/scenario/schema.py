@@ -13,6 +13,7 @@ from typing import Any
 
 from parksim.costs import CostSettings
 from parksim.errors import InputError
+from parksim.information import InformationSettings
 from parksim.knobs import Knob, check, knobs_of
 from parksim.lot import Layout
 from parksim.planners import PlannerSettings, strategy_names
@@ -52,6 +53,7 @@ SCHEMA: dict[str, dict[str, Knob]] = {
     "traffic": knobs_of(TrafficSettings),
     "reroute": knobs_of(RerouteSettings),
     "sweep": knobs_of(SweepSpec),
+    "information": knobs_of(InformationSettings),
 }
 
 

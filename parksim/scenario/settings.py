@@ -192,6 +192,13 @@ class SweepSpec:
     )
     backend: str = knob("str", "graph", "graph or sumo.", choices=("graph", "sumo"))
     workers: int = knob("int", 1, "Local worker processes.", minimum=1, maximum=MAX_WORKERS)
+    information: tuple[str, ...] = knob(
+        "list[str]",
+        [],
+        "Information levels to sweep, as --information takes them (exact, off, noisy:SD,"
+        " delayed:T, biased:B, range:K, aisle, joined by '+'); empty: the [information] section's.",
+        field_default=(),
+    )
 
 
 @dataclass(frozen=True)
