@@ -222,7 +222,7 @@ def test_seeing_the_aisle_never_costs_bayes_more_and_its_value_is_exact(lot):
     from parksim.planners.bayes import BayesPlanner
 
     moves = directions(ctx.lot, knowledge, ctx.costs)
-    vectors, _, _ = BayesPlanner(ctx).value_vectors(knowledge, moves, sight=True)
+    vectors, _, _ = BayesPlanner(ctx).value_vectors(knowledge, moves, tab)
     assert min(float(v[k]) for v in vectors.values()) == pytest.approx(aisle, rel=1e-9)
     assert tab.entered  # the table was used
     # expected ignores what it senses ahead: the same cost either way

@@ -42,9 +42,8 @@ direction) and flags the decision ``approximate``, as secure does when it sample
 
 from __future__ import annotations
 
-import heapq
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -52,258 +51,15 @@ import numpy as np
 from parksim.costs import CostModel
 from parksim.knowledge import Knowledge
 from parksim.lot import Lot
-from parksim.lot.model import EntrySide
 from parksim.planners.base import Decision, PlanContext, directions, not_above
+from parksim.planners.bayes_sensing import RangeTables, SightTables
+from parksim.planners.bayes_tables import AisleWalk, BayesTables
 from parksim.planners.worst_case import expected_guarded
 from parksim.routes import INF, reach
 
 MAX_WORK = 60_000  # 2^R x R x L node steps: above this the exact table is not built
+MAX_RANGE_WORK = 300_000  # the same times range sensing's windows (see range_work)
 NOTHING_LEFT_RISK = 1e-3  # counter off: the chance of no free spot ahead bayes lets pass
-
-Entry = tuple[int, EntrySide, float]  # (aisle, end it is entered at, junction walk's cost)
-Junction = tuple[str, str | None]  # (node off the aisles, previous node)
-
-
-@lru_cache(maxsize=1024)
-def _reveal(unseen: int, places: int, n: int) -> np.ndarray:
-    """P(j free among ``places`` spots | f free among ``unseen``), shape (places + 1, n + 1).
-
-    Rows are j = 0..places, columns f = 0..n (f above ``unseen`` is clipped: never reached).
-    """
-    f = np.minimum(np.arange(n + 1, dtype=float), unseen)
-    out = np.zeros((places + 1, n + 1))
-    for j in range(places + 1):
-        term = np.full(n + 1, float(math.comb(places, j)))
-        for i in range(j):
-            term *= f - i
-        for i in range(places - j):
-            term *= unseen - f - i
-        for i in range(places):
-            term /= unseen - i
-        out[j] = np.clip(term, 0.0, None)
-    return out
-
-
-@dataclass(eq=False)
-class BayesTables:
-    """The value vectors over ``f`` of one lot and cost model, filled as they are asked for."""
-
-    lot: Lot
-    costs: CostModel
-    n: int  # spots in the lot: vectors run over f = 0..n
-    entered: dict[tuple[int, EntrySide, frozenset[int]], np.ndarray] = field(default_factory=dict)
-    inside: dict[tuple[str, str, frozenset[int]], np.ndarray] = field(default_factory=dict)
-    exits: dict[tuple[str, str | None, frozenset[int]], np.ndarray] = field(default_factory=dict)
-    lap_ends: dict[tuple, dict[tuple[str, str], float]] = field(default_factory=dict)
-    walks: dict[Junction, dict[tuple[int, EntrySide], float]] = field(default_factory=dict)
-
-    def __post_init__(self) -> None:
-        lot = self.lot
-        self.aisle_set = frozenset(lot.searched_aisles)
-        self.aisle_capacity = {
-            a: sum(lot.capacity(x) for x in lot.aisle_nodes(a)) for a in lot.searched_aisles
-        }
-        self.no_spot = np.full(self.n + 1, INF)
-
-    # --- movement off the aisles -----------------------------------------------------
-    def entries(self, node: str, prev: str | None, driven: frozenset[int]) -> list[Entry]:
-        """Aisle ends the car can turn in at next from junction state (``prev`` -> ``node``),
-        with the cheapest junction walk to each: aisles with spots not yet driven, after which
-        the rest can still be driven."""
-        lot = self.lot
-        left = self.aisle_set - driven
-        out: list[Entry] = []
-        for (aisle, side), cost in self._junction_walks(node, prev).items():
-            if aisle not in left:
-                continue
-            if not lot.any_order:
-                span = lot.aisle(aisle).span(side)
-                if not lot.can_complete(span[-2], span[-1], left - {aisle}):
-                    continue
-            out.append((aisle, side, cost))
-        return out
-
-    def _junction_walks(self, node: str, prev: str | None) -> dict[tuple[int, EntrySide], float]:
-        """Least running cost over junctions only to the end of each (aisle, end) enterable."""
-        key = (node, prev)
-        found = self.walks.get(key)
-        if found is not None:
-            return found
-        lot, edge = self.lot, self.costs.edge
-        best: dict[tuple[int, EntrySide], float] = {}
-        done: set[tuple[str | None, str]] = set()
-        heap: list[tuple[float, int, str | None, str]] = [(0.0, 0, prev, node)]
-        counter = 1
-        while heap:
-            cost, _, p, cur = heapq.heappop(heap)
-            if (p, cur) in done:
-                continue
-            done.add((p, cur))
-            for nxt in lot.next_nodes(p, cur):
-                aisle = lot.aisle_of(nxt)
-                if aisle is not None:
-                    turn = (aisle, lot.entry_side(aisle, cur))
-                    best[turn] = min(best.get(turn, INF), cost)
-                elif lot.nodes[nxt].kind == "connector":
-                    heapq.heappush(heap, (cost + edge[(cur, nxt)], counter, cur, nxt))
-                    counter += 1
-        self.walks[key] = best
-        return best
-
-    def connector_value(self, node: str, prev: str | None, driven: frozenset[int]) -> np.ndarray:
-        """Expected cost to go from junction state (``prev`` -> ``node``), per f."""
-        key = (node, prev, driven)
-        found = self.exits.get(key)
-        if found is not None:
-            return found
-        w_r = self.costs.w_running
-        best = self.no_spot
-        for aisle, side, cost in self.entries(node, prev, driven):
-            best = np.minimum(best, w_r * cost + self.aisle_value(aisle, side, driven))
-        self.exits[key] = best
-        return best
-
-    # --- the aisles ------------------------------------------------------------------
-    def aisle_value(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
-        """Expected cost to go from the end ``side`` of ``aisle``, turning in."""
-        key = (aisle, side, driven)
-        found = self.entered.get(key)
-        if found is None:
-            end, first = self.lot.aisle(aisle).span(side)[:2]
-            step = self.costs.w_running * self.costs.edge[(end, first)]
-            found = self.entered[key] = step + self.node_value(first, end, driven)
-        return found
-
-    def _heading(self, node: str, prev: str) -> tuple[str, ...]:
-        """The span of ``node``'s aisle in the direction of a car that came from ``prev``."""
-        aisle_id = self.lot.aisle_of(node)
-        assert aisle_id is not None, node
-        aisle = self.lot.aisle(aisle_id)
-        forward = aisle.span(0)
-        if forward[forward.index(node) - 1] == prev:
-            return forward
-        return aisle.span(1)
-
-    def node_value(self, node: str, prev: str, driven: frozenset[int]) -> np.ndarray:
-        """Expected cost to go on arriving at aisle node ``node`` (its spots not yet seen).
-
-        ``driven``: the aisles driven before this one. The values of the nodes further on come
-        first (backward induction along the aisle), each stored.
-        """
-        key = (node, prev, driven)
-        found = self.inside.get(key)
-        if found is not None:
-            return found
-        lot, costs = self.lot, self.costs
-        walk = self._heading(node, prev)
-        entry_end, span, exit_end = walk[0], list(walk[1:-1]), walk[-1]
-        start = span.index(node)
-        prevs = [entry_end, *span[:-1]]
-        aisle = lot.aisle_of(node)
-        assert aisle is not None, node
-        after = driven | {aisle}
-        # resume from the nearest node further on whose value is known, else from the far end
-        known = next(
-            (i for i in range(start + 1, len(span)) if (span[i], prevs[i], driven) in self.inside),
-            None,
-        )
-        if known is None:
-            last = len(span) - 1
-            go_on = costs.w_running * costs.edge[(span[last], exit_end)] + self.connector_value(
-                exit_end, span[last], after
-            )
-        else:
-            last = known - 1
-            go_on = (
-                costs.w_running * costs.edge[(span[last], span[known])]
-                + self.inside[(span[known], prevs[known], driven)]
-            )
-        unseen = sum(self.aisle_capacity[a] for a in self.aisle_set - after)
-        unseen += sum(lot.capacity(x) for x in span[last + 1 :])
-        for i in range(last, start - 1, -1):
-            here = span[i]
-            places = lot.capacity(here)
-            unseen += places
-            arrived = self._arrive(here, places, unseen, go_on)
-            self.inside[(here, prevs[i], driven)] = arrived
-            if i > start:
-                go_on = costs.w_running * costs.edge[(span[i - 1], here)] + arrived
-        return self.inside[key]
-
-    def _arrive(self, here: str, places: int, unseen: int, go_on: np.ndarray) -> np.ndarray:
-        """Value on arrival: reveal j free with its probability, then park or go on."""
-        if places == 0:
-            return go_on
-        park = self.costs.park_cost(here)
-        prob = _reveal(unseen, places, self.n)
-        out = prob[0] * np.where(prob[0] > 0, go_on, 0.0)
-        for j in range(1, places + 1):
-            # going on after j free here leaves f - j free: shift the vector by j
-            choice = np.concatenate((np.full(j, park), np.minimum(park, go_on[:-j])))
-            out += prob[j] * choice
-        return out
-
-
-class SightTables(BayesTables):
-    """Aisle sensing: on entering an aisle the car sees every spot of it at once.
-
-    Arriving at an aisle's first node with ``f`` free among the ``U`` unseen spots reveals ``j``
-    free in the aisle's ``c`` spots (hypergeometric); they lie uniformly among the aisle's spots,
-    so the cheapest of them is the k-th cheapest spot with probability
-    ``C(c - k, j - 1) / C(c, j)``. The car then parks at the cheapest free spot or drives
-    through with ``f - j`` left, whichever costs less: nothing is left to learn in the aisle.
-    """
-
-    def aisle_value(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
-        key = (aisle, side, driven)
-        found = self.entered.get(key)
-        if found is None:
-            end, first = self.lot.aisle(aisle).span(side)[:2]
-            step = self.costs.w_running * self.costs.edge[(end, first)]
-            found = self.entered[key] = step + self.revealed(aisle, side, driven)
-        return found
-
-    def run_along(self, span: list[str], start: int) -> list[float]:
-        """Running cost from ``span[start]`` to each node of ``span`` from there on."""
-        edge, out = self.costs.edge, [0.0]
-        for a, b in zip(span[start:], span[start + 1 :], strict=False):
-            out.append(out[-1] + edge[(a, b)])
-        return out
-
-    def through(
-        self, span: list[str], start: int, exit_end: str, after: frozenset[int]
-    ) -> np.ndarray:
-        """Cost to go from ``span[start]`` on, driving through the aisle without parking."""
-        run = self.run_along(span, start)[-1] + self.costs.edge[(span[-1], exit_end)]
-        return self.costs.w_running * run + self.connector_value(exit_end, span[-1], after)
-
-    def revealed(self, aisle: int, side: EntrySide, driven: frozenset[int]) -> np.ndarray:
-        """Expected cost to go on arriving at the aisle's first node, the whole aisle seen."""
-        lot, costs = self.lot, self.costs
-        walk = lot.aisle(aisle).span(side)
-        span, exit_end = list(walk[1:-1]), walk[-1]
-        through = self.through(span, 0, exit_end, driven | {aisle})
-        run = self.run_along(span, 0)
-        spots = sorted(
-            costs.w_running * run[i] + costs.park_cost(node)
-            for i, node in enumerate(span)
-            for _ in range(lot.capacity(node))
-        )
-        c = len(spots)
-        if c == 0:
-            return through
-        unseen = sum(self.aisle_capacity[a] for a in self.aisle_set - driven)
-        prob = _reveal(unseen, c, self.n)
-        out = prob[0] * np.where(prob[0] > 0, through, 0.0)
-        for j in range(1, c + 1):
-            after_j = np.concatenate((np.full(j, INF), through[:-j]))  # f - j left unseen
-            best = np.zeros(self.n + 1)
-            for k, cost in enumerate(spots, start=1):
-                weight = math.comb(c - k, j - 1) / math.comb(c, j)
-                if weight > 0:
-                    best += weight * np.minimum(cost, after_j)
-            out += prob[j] * np.where(prob[j] > 0, best, 0.0)
-        return out
 
 
 @lru_cache(maxsize=4)
@@ -316,6 +72,12 @@ def tables(lot: Lot, costs: CostModel) -> BayesTables:
 def sight_tables(lot: Lot, costs: CostModel) -> SightTables:
     """The table of aisle sensing, shared as :func:`tables` is."""
     return SightTables(lot, costs, lot.n_spots)
+
+
+@lru_cache(maxsize=4)
+def range_tables(lot: Lot, costs: CostModel, sight: int) -> RangeTables:
+    """The table of range sensing ``sight`` nodes ahead, shared as :func:`tables` is."""
+    return RangeTables(lot, costs, lot.n_spots, sight=sight)
 
 
 def counter_posterior(unseen: int, seen_free: int, n: int, spot_left: bool = True) -> np.ndarray:
@@ -360,6 +122,16 @@ def exact_work(lot: Lot, knowledge: Knowledge) -> int:
     return (2**left) * max(1, left) * longest
 
 
+def range_work(lot: Lot, knowledge: Knowledge, sight: int) -> int:
+    """:func:`exact_work` times the windows of range sensing, ``(c + 1)^sight`` for ``c`` the
+    most spots a node holds (and ``sight`` at most the longest aisle)."""
+    longest = max((len(lot.aisle_nodes(a)) for a in lot.searched_aisles), default=1)
+    most = max(
+        (lot.capacity(n) for a in lot.searched_aisles for n in lot.aisle_nodes(a)), default=0
+    )
+    return exact_work(lot, knowledge) * (most + 1) ** min(sight, longest)
+
+
 def _lap_ends(
     tab: BayesTables, node: str, prev: str | None, driven: frozenset[int]
 ) -> dict[tuple[str, str], float]:
@@ -373,9 +145,9 @@ def _lap_ends(
     if driven >= tab.aisle_set:
         ends[(node, prev or lot.entrance.id)] = 0.0
     for aisle, side, cost in tab.entries(node, prev, driven):
-        walk = lot.aisle(aisle).span(side)
-        through = sum(edge[(a, b)] for a, b in zip(walk, walk[1:], strict=False))
-        for end, more in _lap_ends(tab, walk[-1], walk[-2], driven | {aisle}).items():
+        walk = AisleWalk.entered(lot, aisle, side)
+        through = walk.length(edge)
+        for end, more in _lap_ends(tab, walk.exit, walk.nodes[-1], driven | {aisle}).items():
             ends[end] = min(ends.get(end, INF), cost + through + more)
     tab.lap_ends[key] = ends
     return ends
@@ -399,10 +171,11 @@ def _second_lap_values(
         aisle = lot.aisle_of(move)
         if aisle is not None:  # drive the rest of this aisle first
             driven |= {aisle}
-            while lot.aisle_of(node) is not None:
-                (nxt,) = lot.next_nodes(prev, node)
-                base += costs.edge[(node, nxt)]
-                prev, node = node, nxt
+            walk = AisleWalk.heading(lot, move, knowledge.here)
+            rest = (*walk.nodes[walk.nodes.index(move) :], walk.exit)
+            for a, b in zip(rest, rest[1:], strict=False):
+                base += costs.edge[(a, b)]
+            prev, node = walk.nodes[-1], walk.exit
         for (end, end_prev), cost in _lap_ends(tab, node, prev, driven).items():
             run = reach(geo, end_prev, end, spotless).costs()[idx]
             total = costs.w_running * (base + cost + run) + costs.w_terminal * geo.terminal[idx]
@@ -448,7 +221,7 @@ class BayesPlanner:
         if exact_work(lot, knowledge) > MAX_WORK:
             values = expected_guarded(ctx, knowledge, moves)
             approximate = True
-        elif info.sensing == "aisle" or not info.counter_known:
+        elif info.sensing != "adjacent" or not info.counter_known:
             values, approximate = self.informed_values(knowledge, moves, free_here)
         elif f == 0 and not free_here:
             values = _second_lap_values(ctx, knowledge, moves)
@@ -486,12 +259,11 @@ class BayesPlanner:
     ) -> tuple[dict[str, float], bool]:
         """The values under the scenario's information model; and whether they are approximate."""
         lot, info = self.ctx.lot, self.ctx.information
-        sight = info.sensing == "aisle"
-        vectors, unseen, ahead_free = self.value_vectors(knowledge, moves, sight)
+        tab, approximate = self.sensing_table(knowledge)
+        vectors, unseen, ahead_free = self.value_vectors(knowledge, moves, tab)
         if info.counter_known:
             f = max(0, min(unseen, knowledge.n_available(lot) - ahead_free))
             values = {m: float(v[f]) for m, v in vectors.items()}
-            approximate = False
         else:
             f = 0 if unseen == 0 else -1
             seen = knowledge.free_seen_in_lap() + ahead_free
@@ -512,13 +284,24 @@ class BayesPlanner:
             values = _second_lap_values(self.ctx, knowledge, moves)
         return values, approximate
 
+    def sensing_table(self, knowledge: Knowledge) -> tuple[BayesTables, bool]:
+        """The table of the scenario's sensing model; and whether it only approximates it
+        (``range`` beyond :data:`MAX_RANGE_WORK`: planned as with ``adjacent``)."""
+        lot, costs, info = self.ctx.lot, self.ctx.costs, self.ctx.information
+        if info.sensing == "aisle":
+            return sight_tables(lot, costs), False
+        if info.sensing == "range":
+            if range_work(lot, knowledge, info.range_nodes) <= MAX_RANGE_WORK:
+                return range_tables(lot, costs, info.range_nodes), False
+            return tables(lot, costs), True
+        return tables(lot, costs), False
+
     def value_vectors(
-        self, knowledge: Knowledge, moves: list[str], sight: bool
+        self, knowledge: Knowledge, moves: list[str], tab: BayesTables
     ) -> tuple[dict[str, np.ndarray], int, int]:
         """Each move's cost to go as a vector over the free count among the spots not sensed;
         with that count's room (the unsensed capacity) and the free spots sensed ahead."""
         lot, costs = self.ctx.lot, self.ctx.costs
-        tab = sight_tables(lot, costs) if sight else tables(lot, costs)
         here = knowledge.here
         driven = knowledge.visited_aisles(lot)
         here_aisle = lot.aisle_of(here)
@@ -527,25 +310,29 @@ class BayesPlanner:
         for move in moves:
             step = costs.w_running * costs.edge[(here, move)]
             aisle = lot.aisle_of(move)
-            if aisle is not None and aisle == here_aisle and isinstance(tab, SightTables):
-                # on along the current aisle, its rest seen on entering
-                walk = tab._heading(here, knowledge.prev or here)
-                span, exit_end = list(walk[1:-1]), walk[-1]
-                start = span.index(move)
-                ahead = span[start:]
-                ahead_free = sum(int(knowledge.seen.get(n, 0)) for n in ahead)
+            if aisle is not None and aisle == here_aisle:  # on along the current aisle
+                walk = AisleWalk.heading(lot, here, knowledge.prev or here)
+                start = walk.nodes.index(here)
+                if isinstance(tab, SightTables):  # its rest seen on entering
+                    ahead = walk.nodes[start + 1 :]
+                elif isinstance(tab, RangeTables):  # the next nodes seen from here
+                    ahead = walk.nodes[start + 1 : start + 1 + tab.sight]
+                else:
+                    ahead = ()
+                counts = tuple(int(knowledge.seen.get(n, 0)) for n in ahead)
+                ahead_free = sum(counts)
                 unseen -= sum(lot.capacity(n) for n in ahead)
-                value = tab.through(span, start, exit_end, driven)
-                run = tab.run_along(span, start)
-                for i, n in enumerate(ahead):
-                    if knowledge.seen.get(n, 0) > 0:
-                        value = np.minimum(value, costs.w_running * run[i] + costs.park_cost(n))
-            elif aisle is not None and aisle == here_aisle:  # on along the current aisle
-                value = tab.node_value(move, here, driven - {aisle})
-            elif aisle is not None and isinstance(tab, SightTables):  # into a new aisle, seen
-                value = tab.revealed(aisle, lot.entry_side(aisle, here), driven)
+                if isinstance(tab, SightTables):
+                    seen = dict(zip(ahead, counts, strict=True))
+                    value = tab.along(walk, start + 1, seen, driven)
+                elif isinstance(tab, RangeTables):  # the table's go-on includes the step
+                    out[move] = tab.go_on(walk, start, counts, driven - {aisle})
+                    continue
+                else:
+                    value = tab.node_value(move, here, driven - {aisle})
             elif aisle is not None:  # turning into a new aisle
-                value = tab.node_value(move, here, driven)
+                walk = AisleWalk.entered(lot, aisle, lot.entry_side(aisle, here))
+                value = tab.first_arrival(walk, driven)
             else:
                 value = tab.connector_value(move, here, driven)
             out[move] = step + value
@@ -557,8 +344,13 @@ def _finite(value: float) -> float | None:
 
 
 def expected_cost_at_entrance(ctx: PlanContext, counter: int) -> float:
-    """bayes's expected J from the entrance with ``counter`` free spots (the table's value)."""
+    """bayes's expected J from the entrance with ``counter`` free spots (the table's value),
+    under the context's sensing model (the counter exact)."""
     planner = BayesPlanner(ctx)
     knowledge = Knowledge.at_entrance(counter, ctx.lot.entrance.id)
     moves = directions(ctx.lot, knowledge, ctx.costs)
-    return min(planner.expected_values(knowledge, moves, counter).values())
+    if ctx.information.sensing == "adjacent":
+        return min(planner.expected_values(knowledge, moves, counter).values())
+    tab, _ = planner.sensing_table(knowledge)
+    vectors, _, _ = planner.value_vectors(knowledge, moves, tab)
+    return min(float(v[counter]) for v in vectors.values())
