@@ -4,7 +4,8 @@ Decision states are the ones a bayes car meets on the default lot (scenarios/def
 spots, 6 aisles) at 70, 85 and 95 % occupancy. "Cold" clears the table before every decision, so
 each pays for the part of the dynamic program it needs; "warm" reuses the table an episode (and
 every episode on the same lot) fills. Then the entrance decision, cold, on lots of 2..8 aisles of
-27 columns, for the largest lot solved exactly within 1 s.
+27 columns, for the largest lot solved exactly within 1 s; and the entrance decision on the
+default lot with range sensing (``range:K``, K = 1..3), cold: the whole window table.
 
     python bench/bayes.py            # writes results/bench/bayes.csv
     python bench/bayes.py --quick    # fewer states
@@ -20,11 +21,19 @@ import numpy as np
 import pandas as pd
 
 from parksim.costs import CostSettings, build_costs
+from parksim.information import parse_level
 from parksim.knowledge import Knowledge
 from parksim.lot import Layout, build_lot
 from parksim.occupancy import OccupancySpec, draw_free_spots, free_per_node
 from parksim.planners import PlanContext, make_planner
-from parksim.planners.bayes import MAX_WORK, exact_work, tables
+from parksim.planners.bayes import (
+    MAX_RANGE_WORK,
+    MAX_WORK,
+    exact_work,
+    range_tables,
+    range_work,
+    tables,
+)
 from parksim.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -106,11 +115,34 @@ def largest_exact() -> list[dict]:
     return rows
 
 
+def range_sensing() -> list[dict]:
+    scenario = load_scenario(ROOT / "scenarios" / "default.toml")
+    rows = []
+    for sight in (1, 2, 3):
+        ctx = scenario.with_information(parse_level(f"range:{sight}")).context()
+        knowledge = Knowledge.at_entrance(ctx.lot.n_spots * 15 // 100)
+        range_tables.cache_clear()
+        ms = timed(make_planner("bayes", ctx), knowledge, cold=True)
+        rows.append(
+            dict(
+                what=f"default lot, range:{sight}, entrance, cold",
+                spots=ctx.lot.n_spots,
+                aisles=len(ctx.lot.aisles),
+                occupied=0.85,
+                states=1,
+                ms_median=ms,
+                ms_max=ms,
+                exact=range_work(ctx.lot, knowledge, sight) <= MAX_RANGE_WORK,
+            )
+        )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()
-    table = pd.DataFrame(default_lot(3 if args.quick else 20) + largest_exact())
+    table = pd.DataFrame(default_lot(3 if args.quick else 20) + largest_exact() + range_sensing())
     OUT.mkdir(parents=True, exist_ok=True)
     table.to_csv(OUT / "bayes.csv", index=False)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))

@@ -24,6 +24,7 @@ from parksim.information import (
 )
 from parksim.knowledge import Knowledge
 from parksim.occupancy import arrangement_count
+from parksim.planners import make_planner
 from parksim.planners.bayes import counter_posterior, sight_tables
 from parksim.scenario import load_scenario
 from tests.test_bayes import LOTS, _scenario
@@ -232,6 +233,50 @@ def test_seeing_the_aisle_never_costs_bayes_more_and_its_value_is_exact(lot):
 def test_seeing_the_aisle_helps_somewhere():
     scenario = _scenario(*LOTS[2])
     assert _mean_cost(_told(scenario, "aisle"), "bayes") < _mean_cost(scenario, "bayes") - 1e-6
+
+
+@pytest.mark.parametrize("sight", [1, 2])
+@pytest.mark.parametrize("lot", SMALL, ids=IDS)
+def test_bayes_with_a_range_of_sight_is_exact_and_the_best_with_it(lot, sight):
+    """range:K: the table's value at the entrance is the exact mean over every arrangement, no
+    other strategy told the same does better, and seeing more never costs more: aisle <= range
+    <= adjacent (each sees at least what the next one sees, at every moment)."""
+    from parksim.planners.bayes import expected_cost_at_entrance
+
+    scenario = _scenario(*lot)
+    ranged = _told(scenario, f"range:{sight}")
+    decisions: list = []
+    rows = [
+        run_graph_episode(ranged, "bayes", seed, on_decision=lambda k, d: decisions.append(d))
+        for seed in range(arrangement_count(scenario.lot(), scenario.occupancy))
+    ]
+    assert all(r.outcome == "parked" for r in rows) and not any(d.approximate for d in decisions)
+    mean = float(np.mean([r.cost for r in rows]))
+    assert expected_cost_at_entrance(ranged.context(), lot[-1]) == pytest.approx(mean, rel=1e-9)
+    tolerance = 1e-9 * max(1.0, mean)
+    assert mean <= _mean_cost(scenario, "bayes") + tolerance
+    assert _mean_cost(_told(scenario, "aisle"), "bayes") <= mean + tolerance
+    for name in ("expected", "guarded", "prudent", "secure", "optimistic"):
+        assert _mean_cost(ranged, name) >= mean - tolerance, name
+
+
+def test_a_range_of_sight_helps_somewhere():
+    scenario = _scenario(*LOTS[2])
+    adjacent = _mean_cost(scenario, "bayes")
+    assert _mean_cost(_told(scenario, "range:1"), "bayes") < adjacent - 1e-6
+
+
+def test_beyond_the_range_limit_it_plans_as_adjacent_and_says_so():
+    from parksim.planners.bayes import MAX_RANGE_WORK, range_work
+
+    scenario = _told(_scenario(5, 10, {}, {"w_terminal": 10.0}, 2), "range:8")
+    ctx = scenario.context()
+    knowledge = Knowledge.at_entrance(2, ctx.lot.entrance.id)
+    assert range_work(ctx.lot, knowledge, 8) > MAX_RANGE_WORK
+    decision = make_planner("bayes", ctx).decide(knowledge, np.random.default_rng(0))
+    adjacent = make_planner("bayes", scenario.with_information(InformationSettings()).context())
+    assert decision.approximate
+    assert decision.values == adjacent.decide(knowledge, np.random.default_rng(0)).values
 
 
 @pytest.mark.parametrize("lot", SMALL, ids=IDS)

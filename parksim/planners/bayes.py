@@ -20,6 +20,9 @@ with aisles ``D`` driven is a vector over ``f = 0..N`` (independent of the count
 table per lot and costs serves every counter, cycle and episode: see :func:`tables`), computed
 node by node backwards from the aisle's far end, where the value is the best next aisle. Each
 reachable (aisle, end, driven set) is solved once. Nothing here depends on the lot's shape.
+The tables are in :mod:`parksim.planners.bayes_tables` (adjacent sensing) and
+:mod:`parksim.planners.bayes_sensing` (``aisle`` and ``range:K`` sensing, exact too: what is
+sensed is a function of the path, so the state only gains the spots sensed ahead).
 
 Passed free spots. A spot passed in this lap can only be reached again on a new lap, after every
 aisle has been driven; on a static lot the car never gets there without parking while ``f > 0``
@@ -37,7 +40,12 @@ grows as ``2^R`` with ``R`` aisles to drive: exact while ``2^R x R x L`` stays u
 and is solved in full in about 0.2 s, then read from the table). The table
 holds one vector of ``N + 1`` floats per aisle node state, so memory grows the same way. Beyond
 it bayes falls back to the ``expected`` values (the average reply of one look-ahead per
-direction) and flags the decision ``approximate``, as secure does when it samples.
+direction) and flags the decision ``approximate``, as secure does when it samples. Range
+sensing multiplies the work by the windows, ``(c + 1)^K`` (:func:`range_work`, at most
+:data:`MAX_RANGE_WORK` = 300,000: ``range:3`` on the default lot); beyond it bayes plans as with
+adjacent sensing (a valid policy that ignores what it sees ahead) and flags ``approximate``.
+
+Without a counter (``off``) the belief is not small: see :class:`BayesPlanner`.
 """
 
 from __future__ import annotations
@@ -191,17 +199,20 @@ class BayesPlanner:
     here; it parks when that is not above the best direction's expected cost.
 
     What it is told (``ctx.information``): a ``noisy``, ``delayed`` or ``biased`` reading is used
-    as if exact (clipped to [seen, capacity] before it gets here). With the counter ``off`` the
-    unseen free count has the posterior of a uniform prior over the lot's count
-    (:func:`counter_posterior`). Passing a free spot risks ending the lap with none (no second
-    lap on a static lot, an infinite cost): while the posterior chance that nothing is free
-    ahead exceeds :data:`NOTHING_LEFT_RISK` it weighs that chance, so it never passes a free
-    spot unless one ahead is certain (seen); below it, it plans given a spot is left. Either way
-    a direction is valued by the known-counter values averaged over the posterior (the value of
-    learning the count at once: an optimistic stand-in for the partially observed problem), and
-    the decision is flagged ``approximate``. With ``aisle`` sensing it plans on
-    :class:`SightTables` (exact: it sees the whole aisle on entering it); with ``range`` sensing
-    it plans as with ``adjacent`` (a policy that ignores what it sees ahead: valid, not optimal).
+    as if exact (clipped to [seen, capacity] before it gets here). ``aisle`` and ``range:K``
+    sensing are planned exactly on their own tables (``range`` up to :data:`MAX_RANGE_WORK`).
+
+    With the counter ``off`` the unseen free count has the posterior of a uniform prior over the
+    lot's count (:func:`counter_posterior`), but the problem is no longer small: every prior
+    that allows "the free spots seen are all there are" gives passing a free spot a positive
+    chance of ending the lap empty-handed, and what that costs (the second lap, back to the best
+    spot passed) depends on where the passed spots are, not on how many. The value at a lap's
+    end is then "no spot" only as a model. So bayes approximates: while the posterior chance
+    that nothing is free ahead exceeds :data:`NOTHING_LEFT_RISK` it weighs that chance (it then
+    never passes a free spot unless one ahead is certain, sensed); below it, it plans given a
+    spot is left. Either way a direction is valued by the known-counter values averaged over
+    the posterior (the value of learning the count at once: an optimistic stand-in for the
+    partially observed problem), and the decision is flagged ``approximate``.
     """
 
     ctx: PlanContext

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -85,14 +86,14 @@ class AisleWalk:
         """The node a car comes from on arriving at ``nodes[i]``."""
         return self.entry if i == 0 else self.nodes[i - 1]
 
-    def running(self, edge: dict[tuple[str, str], float], start: int) -> list[float]:
+    def running(self, edge: Mapping[tuple[str, str], float], start: int) -> list[float]:
         """Running cost from ``nodes[start]`` to each node of the walk from there on."""
         out = [0.0]
         for a, b in zip(self.nodes[start:], self.nodes[start + 1 :], strict=False):
             out.append(out[-1] + edge[(a, b)])
         return out
 
-    def length(self, edge: dict[tuple[str, str], float]) -> float:
+    def length(self, edge: Mapping[tuple[str, str], float]) -> float:
         """Running cost of the whole walk, end to end."""
         path = (self.entry, *self.nodes, self.exit)
         return sum(edge[(a, b)] for a, b in zip(path, path[1:], strict=False))
