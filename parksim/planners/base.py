@@ -72,6 +72,16 @@ class PlannerSettings:
         minimum=1,
         maximum=MAX_SAMPLE,
     )
+    bayes_risk: float = knob(
+        "float",
+        0.001,
+        "bayes without a counter: the posterior chance of no free spot ahead it accepts when it"
+        " passes a free spot (decisions marked approximate); 0: none, planned exactly (the least"
+        " expected cost over a uniform prior on the free count, among cars that never risk"
+        " finding no spot; with adjacent sensing).",
+        minimum=0,
+        maximum=1,
+    )
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,7 @@ sensing multiplies the work by the windows, ``(c + 1)^K`` (:func:`range_work`, a
 :data:`MAX_RANGE_WORK` = 300,000: ``range:3`` on the default lot); beyond it bayes plans as with
 adjacent sensing (a valid policy that ignores what it sees ahead) and flags ``approximate``.
 
-Without a counter (``off``) the belief is not small: see :class:`BayesPlanner`.
+Without a counter (``off``) bayes is exact with ``bayes_risk = 0`` only: see :class:`BayesPlanner`.
 """
 
 from __future__ import annotations
@@ -61,13 +61,12 @@ from parksim.knowledge import Knowledge
 from parksim.lot import Lot
 from parksim.planners.base import Decision, PlanContext, directions, not_above
 from parksim.planners.bayes_sensing import RangeTables, SightTables
-from parksim.planners.bayes_tables import AisleWalk, BayesTables
+from parksim.planners.bayes_tables import AisleWalk, BayesTables, BlindTables
 from parksim.planners.worst_case import expected_guarded
 from parksim.routes import INF, reach
 
 MAX_WORK = 60_000  # 2^R x R x L node steps: above this the exact table is not built
 MAX_RANGE_WORK = 300_000  # the same times range sensing's windows (see range_work)
-NOTHING_LEFT_RISK = 1e-3  # counter off: the chance of no free spot ahead bayes lets pass
 
 
 @lru_cache(maxsize=4)
@@ -80,6 +79,12 @@ def tables(lot: Lot, costs: CostModel) -> BayesTables:
 def sight_tables(lot: Lot, costs: CostModel) -> SightTables:
     """The table of aisle sensing, shared as :func:`tables` is."""
     return SightTables(lot, costs, lot.n_spots)
+
+
+@lru_cache(maxsize=4)
+def blind_tables(lot: Lot, costs: CostModel) -> BlindTables:
+    """The table without a counter (vectors over the free spots seen), shared as ``tables``."""
+    return BlindTables(lot, costs, lot.n_spots)
 
 
 @lru_cache(maxsize=4)
@@ -202,17 +207,20 @@ class BayesPlanner:
     as if exact (clipped to [seen, capacity] before it gets here). ``aisle`` and ``range:K``
     sensing are planned exactly on their own tables (``range`` up to :data:`MAX_RANGE_WORK`).
 
-    With the counter ``off`` the unseen free count has the posterior of a uniform prior over the
-    lot's count (:func:`counter_posterior`), but the problem is no longer small: every prior
-    that allows "the free spots seen are all there are" gives passing a free spot a positive
-    chance of ending the lap empty-handed, and what that costs (the second lap, back to the best
-    spot passed) depends on where the passed spots are, not on how many. The value at a lap's
-    end is then "no spot" only as a model. So bayes approximates: while the posterior chance
-    that nothing is free ahead exceeds :data:`NOTHING_LEFT_RISK` it weighs that chance (it then
-    never passes a free spot unless one ahead is certain, sensed); below it, it plans given a
-    spot is left. Either way a direction is valued by the known-counter values averaged over
-    the posterior (the value of learning the count at once: an optimistic stand-in for the
-    partially observed problem), and the decision is flagged ``approximate``.
+    With the counter ``off`` the belief is still small: the spots seen are a function of the
+    path, so (path, ``s`` free seen in this lap) is all it needs, and with ``bayes_risk = 0`` (a
+    planner setting) it plans exactly on :class:`BlindTables`, a uniform prior over the lot's
+    free count ``1..N``. That optimum is a cautious car: a lap's end without a spot is "no spot"
+    (a static lot has nothing left to find), and "the free spots seen are all there are" keeps a
+    positive chance under this prior (and under any that allows it), so it never passes a free
+    spot unless one ahead is certain. By default (``bayes_risk = 0.001``) it accepts a small
+    risk instead, the decisions flagged ``approximate``: the unseen free count has the posterior
+    of a uniform prior over ``0..N`` (:func:`counter_posterior`); while the chance that nothing
+    is free ahead exceeds ``bayes_risk`` it weighs that chance (so it passes no free spot unless
+    one ahead is sensed), below it, it plans given a spot is left, each direction valued by the
+    known-counter values averaged over the posterior (the value of learning the count at once:
+    an optimistic stand-in). With ``aisle`` or ``range`` sensing and no counter it always
+    approximates so.
     """
 
     ctx: PlanContext
@@ -270,6 +278,12 @@ class BayesPlanner:
     ) -> tuple[dict[str, float], bool]:
         """The values under the scenario's information model; and whether they are approximate."""
         lot, info = self.ctx.lot, self.ctx.information
+        if (
+            not info.counter_known
+            and info.sensing == "adjacent"
+            and not self.ctx.settings.bayes_risk
+        ):
+            return self.blind_values(knowledge, moves, free_here), False
         tab, approximate = self.sensing_table(knowledge)
         vectors, unseen, ahead_free = self.value_vectors(knowledge, moves, tab)
         if info.counter_known:
@@ -282,7 +296,8 @@ class BayesPlanner:
             values = {}
             # a real chance of nothing ahead: weigh it (a free spot is then never passed unless
             # one ahead is certain); else, and when every move risks it, plan given a spot left
-            for spot_left in (False, True) if full[0] > NOTHING_LEFT_RISK else (True,):
+            risky = full[0] > self.ctx.settings.bayes_risk
+            for spot_left in (False, True) if risky else (True,):
                 weights = counter_posterior(unseen, seen, lot.n_spots, spot_left)
                 values = {
                     m: float(np.sum(np.where(weights > 0, v, 0.0) * weights))
@@ -294,6 +309,18 @@ class BayesPlanner:
         if f == 0 and not free_here and all(v == INF for v in values.values()):
             values = _second_lap_values(self.ctx, knowledge, moves)
         return values, approximate
+
+    def blind_values(
+        self, knowledge: Knowledge, moves: list[str], free_here: bool
+    ) -> dict[str, float]:
+        """No counter, no risk taken: each move's value from :class:`BlindTables` (exact)."""
+        lot, costs = self.ctx.lot, self.ctx.costs
+        vectors, _, _ = self.value_vectors(knowledge, moves, blind_tables(lot, costs))
+        seen = min(knowledge.free_seen_in_lap(), lot.n_spots)
+        values = {m: float(v[seen]) for m, v in vectors.items()}
+        if not free_here and all(v == INF for v in values.values()):
+            values = _second_lap_values(self.ctx, knowledge, moves)
+        return values
 
     def sensing_table(self, knowledge: Knowledge) -> tuple[BayesTables, bool]:
         """The table of the scenario's sensing model; and whether it only approximates it
@@ -365,3 +392,11 @@ def expected_cost_at_entrance(ctx: PlanContext, counter: int) -> float:
     tab, _ = planner.sensing_table(knowledge)
     vectors, _, _ = planner.value_vectors(knowledge, moves, tab)
     return min(float(v[counter]) for v in vectors.values())
+
+
+def blind_cost_at_entrance(ctx: PlanContext) -> float:
+    """bayes's expected J from the entrance without a counter and taking no risk
+    (``bayes_risk = 0``): the value of :class:`BlindTables` with nothing seen yet."""
+    knowledge = Knowledge.at_entrance(ctx.lot.n_spots, ctx.lot.entrance.id)
+    moves = directions(ctx.lot, knowledge, ctx.costs)
+    return min(BayesPlanner(ctx).blind_values(knowledge, moves, free_here=False).values())

@@ -257,3 +257,62 @@ class BayesTables:
             choice = np.concatenate((np.full(j, park), np.minimum(park, go_on[:-j])))
             out += prob[j] * choice
         return out
+
+
+@lru_cache(maxsize=1024)
+def blind_reveal(unseen: int, places: int, n: int) -> np.ndarray:
+    """Without a counter: P(j free among ``places`` spots | s free among the ``n - unseen`` seen),
+    shape (places + 1, n + 1), columns s = 0..n (s above the seen count: zero).
+
+    The prior is uniform over the lot's free count ``F = 1..n`` (the lot has a spot), every
+    arrangement of a count equally likely. Then ``P(f | s) ~ C(s + f, s) C(n - s - f, seen - s)``
+    for the ``f`` free among the unseen (Bayes with the hypergeometric likelihood of ``s``), and
+    the reveal's predictive is the mixture of :func:`reveal` over it.
+    """
+    seen = n - unseen
+    log_fact = np.array([math.lgamma(i + 1) for i in range(n + 1)])
+    s = np.arange(seen + 1)[:, None]
+    f = np.arange(unseen + 1)[None, :]
+    log_w = (
+        log_fact[s + f]
+        - log_fact[s]
+        - log_fact[f]
+        + log_fact[n - s - f]
+        - log_fact[seen - s]
+        - log_fact[unseen - f]
+    )
+    log_w[0, 0] = -np.inf  # F = 0: the prior says the lot has a spot
+    top = log_w.max(axis=1, keepdims=True)
+    w = np.where(np.isfinite(top), np.exp(log_w - np.where(np.isfinite(top), top, 0.0)), 0.0)
+    total = w.sum(axis=1, keepdims=True)
+    w = np.divide(w, total, out=np.zeros_like(w), where=total > 0)
+    out = np.zeros((places + 1, n + 1))
+    out[:, : seen + 1] = (w @ reveal(unseen, places, n)[:, : unseen + 1].T).T
+    return out
+
+
+class BlindTables(BayesTables):
+    """No counter: the same dynamic program, its vectors over ``s``, the free spots seen in this
+    lap, instead of ``f`` (the spots seen so far are a function of the path, so ``s`` and the
+    path are the whole belief). A node's spots reveal ``j`` free with :func:`blind_reveal`, and
+    going on after ``j`` free here leaves ``s + j`` seen.
+
+    A lap's end without a spot is "no spot" (a static lot has nothing left to find), and under
+    this prior "the free spots seen are all there are" keeps a positive chance once one is seen:
+    so the optimum never passes a free spot unless one is certain ahead. This is exact, and the
+    least expected cost over the prior of every car that never risks finding no spot; a car that
+    accepts a small risk can be far cheaper on the lots where it never materialises.
+    """
+
+    def _arrive(self, here: str, places: int, unseen: int, go_on: np.ndarray) -> np.ndarray:
+        if places == 0:
+            return go_on
+        park = self.costs.park_cost(here)
+        prob = blind_reveal(unseen, places, self.n)
+        out = np.zeros(self.n + 1)
+        for j in range(places + 1):
+            after = go_on if j == 0 else np.concatenate((go_on[j:], np.full(j, INF)))
+            choice = after if j == 0 else np.minimum(park, after)
+            with np.errstate(invalid="ignore"):
+                out += np.where(prob[j] > 0, prob[j] * choice, 0.0)
+        return out
