@@ -1,10 +1,16 @@
 """Searching vehicles in SUMO, as state machines the driver calls once per step (SPEC section 6).
 
-Each time a planner-driven vehicle enters the edge of a graph node it senses that node's spots,
-reads the lot's counter (the free spots left by SUMO's parking occupancy), and asks its planner,
-which gets nothing else from SUMO. The agent then books the stop (``setParkingAreaStop`` on a
-free area of this edge) or extends the route to the next node. A target taken before it gets
-there leads to a new decision at once (a *replan*), never to a car waiting in the aisle.
+Each time a planner-driven vehicle arrives at a graph node it senses that node's spots, reads
+the lot's counter (the free spots left by SUMO's parking occupancy), and asks its planner, which
+gets nothing else from SUMO. The agent then books the stop (``setParkingAreaStop`` on a free area
+beside the node) or extends the route to the next node. A target taken before it gets there
+leads to a new decision at once (a *replan*), never to a car waiting in the aisle.
+
+Arriving: on a generated grid (``netmap.positional``) the nodes are positions along the aisle
+and connector edges, and every move is exactly the graph's length, so the node the car heads
+for is at a known odometer reading; it arrives there :func:`~parksim.sumo.controller.
+decision_lead` metres early, enough to brake for a stall there even after one more step. On a
+network read from a user's files each node is entered with an edge of its own.
 
 The ``sumo-reroute`` agent instead leaves its vehicle to SUMO's own ``parkingAreaReroute``, and
 is measured by the same rules (:class:`~parksim.episodes.search.SearchLog`): a cycle per node
@@ -36,6 +42,7 @@ if TYPE_CHECKING:
 
 PARK_DURATION_S = 1e6
 SETTLE_LIMIT_S = 60.0  # at most this long to get a car into the network or into its stall
+STOP_TOLERANCE_M = 0.1  # SUMO stops a car within this of its stop's end (POSITION_EPS)
 DECISION_LIMIT = 1000  # decisions at one instant without a move: only a livelock gets there
 
 DecisionHook = Callable[["SumoAgent", Knowledge], None]
@@ -81,6 +88,9 @@ class SumoAgent:
         self.odo0 = 0.0
         self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
         self.last_edge = self.netmap.entrance_edge
+        self.node_edge = self.netmap.entrance_edge  # the edge that holds the node it is at
+        self.node_at = 0.0  # the odometer at that node (positional nets)
+        self.expected_at = math.inf  # the odometer at the node it heads for (positional nets)
         self.log.co2_g = self.log.fuel_g = 0.0  # nothing emitted in the lot until it drives
 
     def act(self, now: float) -> None:
@@ -246,6 +256,7 @@ class PlannerAgent(SumoAgent):
         self.truth = log.free_nodes_at_entry
         self.knowledge = Knowledge.at_entrance(self.reader.read(log.free_at_entry, 0.0))
         log.cycles += 1  # the entrance: the first node where the vehicle decides
+        self.node_at = self.odo0  # the gate is the graph's entrance node
         self.decide(self.netmap.entrance_edge)
 
     def decide(self, edge: str) -> None:
@@ -282,6 +293,10 @@ class PlannerAgent(SumoAgent):
                 continue
             if decision.next is not None:
                 ahead = self.netmap.move_edges(knowledge.here, decision.next)
+                if self.netmap.positional:
+                    self._plan_move(knowledge.here, decision.next, ahead)
+                    self.knowledge, self.expected = knowledge, decision.next
+                    return
                 if not ahead:  # the next node is the end of this edge: decide there at once
                     if not log.entered(decision.next):
                         self.knowledge, self.expected = knowledge, None
@@ -314,6 +329,35 @@ class PlannerAgent(SumoAgent):
             " (a livelock)"
         )
 
+    def _plan_move(self, here: str, nxt: str, ahead: list[str]) -> None:
+        """Extend the route by the edges to ``nxt`` (none along an aisle) and note the odometer
+        at which the vehicle is there: the move's length on from here."""
+        if ahead:
+            veh, vid = self.api.vehicle, self.vehicle
+            route = veh.getRoute(vid)
+            index = max(veh.getRouteIndex(vid), 0)
+            veh.setRoute(vid, [*route[index:], *ahead])
+            self.node_edge = ahead[-1]
+        self.expected_at = self.node_at + self.netmap.length(here, nxt)
+
+    def _follow_positions(self, elapsed: float) -> None:
+        """Arrive at every node the odometer has come within the decision lead of."""
+        odometer = self.api.vehicle.getDistance(self.vehicle)
+        edge = self.api.vehicle.getRoadID(self.vehicle)
+        if edge and not edge.startswith(":"):
+            self.last_edge = edge
+        for _ in range(DECISION_LIMIT):
+            if self.expected is None or odometer + self.world.lead < self.expected_at:
+                return
+            node, self.node_at, self.expected = self.expected, self.expected_at, None
+            if not self.log.entered(node):  # a decision is due here, and none is left
+                self.finish_timeout(elapsed)
+                return
+            self.knowledge = self.arrive(self.knowledge, node, elapsed)
+            self.decide(self.node_edge)
+            if self.log.done:
+                return
+
     def search(self, now: float) -> None:
         log, veh, vid = self.log, self.api.vehicle, self.vehicle
         if not self.world.on_net(vid):
@@ -332,7 +376,7 @@ class PlannerAgent(SumoAgent):
                 self.knowledge = knowledge.with_counter(
                     self.read_counter(knowledge, now - self.start_time)
                 )
-                self.decide(self.last_edge)
+                self.decide(self.node_edge if self.netmap.positional else self.last_edge)
                 return
         elapsed = now - self.start_time
         if log.out_of_time(elapsed):
@@ -340,6 +384,9 @@ class PlannerAgent(SumoAgent):
             return
         if log.out_of_patience(now):
             log.finish("no_spot", elapsed, self.driven())
+            return
+        if self.netmap.positional:
+            self._follow_positions(elapsed)
             return
         edge = veh.getRoadID(vid)
         if edge == self.last_edge or edge.startswith(":"):
@@ -416,6 +463,32 @@ class RerouteAgent(SumoAgent):
         self.log.cycles += 1  # the entrance
         self.decision_hook(self.knowledge)
         self.reroutes = 0
+        self._passed_on_edge = 0  # nodes of the current edge passed (positional nets)
+
+    def _reached(self, edge: str) -> list[str]:
+        """The nodes reached since the last step: on a positional net, those of the edges left
+        and of this one that the vehicle's front has passed; else the node of an edge entered
+        (with the junctions passed on the way)."""
+        if not self.netmap.positional:
+            if edge == self.last_edge:
+                return []
+            self.last_edge = edge
+            node = self.netmap.node_of_edge(edge)
+            if node is None:
+                return []
+            return [*self.netmap.passed(self.log.path[-1], node), node]
+        reached: list[str] = []
+        if edge != self.last_edge:
+            left = self.netmap.edge_nodes(self.last_edge)[self._passed_on_edge :]
+            reached += [n for n, _ in left]
+            self.last_edge, self._passed_on_edge = edge, 0
+        nodes = self.netmap.edge_nodes(edge)
+        position = self.api.vehicle.getLanePosition(self.vehicle)
+        position += STOP_TOLERANCE_M  # a car stopped at a stall has reached its node
+        while self._passed_on_edge < len(nodes) and nodes[self._passed_on_edge][1] <= position:
+            reached.append(nodes[self._passed_on_edge][0])
+            self._passed_on_edge += 1
+        return reached
 
     def give_up(self, elapsed: float, waited: float) -> None:
         self.log.replans = self.reroutes
@@ -444,30 +517,22 @@ class RerouteAgent(SumoAgent):
             self.give_up(elapsed, 0.0)
             return
         edge = veh.getRoadID(vid)
-        if edge == self.last_edge or edge.startswith(":"):
+        if edge.startswith(":"):
             return
-        self.last_edge = edge
         if edge in self.netmap.exit_edges:  # sent out through the gate
             self.give_up(elapsed, patience)
             return
-        node = self.netmap.node_of_edge(edge)
-        if node is None:
-            return
-        for passed in self.netmap.passed(log.path[-1], node):  # at the end of a parking lane
-            if not log.entered(passed):
+        for node in self._reached(edge):
+            if not log.entered(node):
                 log.replans = self.reroutes
                 self.finish_timeout(elapsed)
                 return
-        if not log.entered(node):
-            log.replans = self.reroutes
-            self.finish_timeout(elapsed)
-            return
-        self.knowledge = self.arrive(self.knowledge, node, elapsed)
-        self.decision_hook(self.knowledge)
-        if self.lot.aisle_of(node) is None and not self.knowledge.unvisited_aisles(self.lot):
-            # every aisle driven in this lap without parking
-            if self.world.frozen:
-                self.give_up(elapsed, patience)
-                return
-            log.lap_complete(now)
-            self.knowledge = self.knowledge.new_lap()
+            self.knowledge = self.arrive(self.knowledge, node, elapsed)
+            self.decision_hook(self.knowledge)
+            if self.lot.aisle_of(node) is None and not self.knowledge.unvisited_aisles(self.lot):
+                # every aisle driven in this lap without parking
+                if self.world.frozen:
+                    self.give_up(elapsed, patience)
+                    return
+                log.lap_complete(now)
+                self.knowledge = self.knowledge.new_lap()

@@ -34,7 +34,7 @@ from parksim.sumo.agents import (
     RerouteAgent,
     SumoAgent,
 )
-from parksim.sumo.controller import open_sumo, step_length
+from parksim.sumo.controller import decision_lead, open_sumo, step_length
 from parksim.sumo.netgen import NetMap, net_for, rerouter_xml
 from parksim.sumo.outputs import SumoOutputs, episode_label
 from parksim.sumo.traffic import Traffic, sumo_errors
@@ -83,6 +83,8 @@ class SumoWorld:
         self.door_xy = door_xy
         self.emission_class = emission_class or scenario.episode.emission_class
         self.step_length = api.simulation.getDeltaT()
+        # how far ahead of a node a searching vehicle decides there (positional nets)
+        self.lead = decision_lead(scenario.episode.speed_mps, self.step_length)
         self.lot = netmap.lot
         self.errors = sumo_errors(api)
         self.agents: list[SumoAgent] = []

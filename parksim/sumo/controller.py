@@ -18,19 +18,33 @@ from parksim.scenario import Scenario
 from parksim.sumo.netgen import NetFiles, NetMap
 from parksim.sumo.user_net import UserNetFiles, UserNetMap
 
+DECEL = 4.5  # m/s^2: the deceleration of SUMO's DEFAULT_VEHTYPE, which the ego copies
+LEAD_MARGIN = 0.5  # m, beyond the braking distance and one step
+
 
 class SumoUnavailable(InputError):
     """SUMO cannot be started as asked (e.g. the GUI without a display): bad input to the CLI."""
 
 
 def step_length(scenario: Scenario, netmap: NetMap | UserNetMap) -> float:
-    """The scenario's step, halved until the shortest edge is at least 2 x speed x step long,
-    so that the ego can never skip a whole edge between two steps (SUMO_NOTES gotcha 2)."""
+    """The scenario's step. On a user's network, where the ego decides on entering an edge, it
+    is halved until the shortest such edge is at least 2 x speed x step long, so that the ego
+    can never skip a whole edge between two steps (SUMO_NOTES gotcha 2); a generated grid needs
+    none of that (the ego follows its odometer, :func:`decision_lead`)."""
     dt = scenario.traffic.step_length
     speed = scenario.episode.speed_mps
+    if netmap.positional:
+        return dt
     while 2 * speed * dt > netmap.segment_length + 1e-9 and dt > 0.01:
         dt /= 2
     return dt
+
+
+def decision_lead(speed: float, dt: float) -> float:
+    """How far ahead of a node the ego decides there: its braking distance, one step it may
+    drive before the decision is read, and a margin, so that a stall chosen there can still be
+    stopped at and a route ending there is extended before the vehicle reaches its end."""
+    return speed**2 / (2 * DECEL) + speed * dt + LEAD_MARGIN
 
 
 @contextmanager
@@ -68,6 +82,10 @@ def open_sumo(
         "-1",
         "--collision.action",
         "warn",
+        # every pending car of an edge is tried each step, not only the first: the pre-filled
+        # cars of one aisle all depart from its edge, each at its own stall
+        "--eager-insert",
+        "true",
         *extra,
     ]
     if gui:

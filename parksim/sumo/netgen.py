@@ -6,39 +6,49 @@ Plain ``.nod.xml``/``.edg.xml`` go through ``netconvert`` to a ``.net.xml``; the
 adds the demand of the scenario's seed-0 episode (``.rou.xml``, :mod:`parksim.sumo.export`), so
 ``sumo-gui -c`` shows the lot filling and the ego parking.
 
+The lot as SUMO users draw one: every aisle is one two-way road between its two connector
+junctions (an edge per heading, ``r2.e`` and ``r2.w``), every connector stretch between two rows
+a road, and every stall a parking place beside the aisle, perpendicular to it, where the planner
+has it. Lengths are the planner's: each edge measures exactly the graph's distance between the
+nodes it joins (``length``), and the net has no internal junction lanes (a car crosses a
+junction at its node, as the graph's path does), so a path driven in SUMO is as long as the same
+path on the graph, whatever the row gap. The drawing is the lot's own geometry; where
+junctions of 6.4 m wide roads would overlap (row gaps under about 13 m), SUMO draws the roads
+between them shorter than they measure.
+
 Id mapping (graph ids of :mod:`parksim.lot` -> SUMO ids):
 
-- An aisle is two-way (the ego may enter it from either end), so every spot node ``r2c3`` is
-  two SUMO edges, one per heading: ``r2c3.e`` and ``r2c3.w``, each the segment centred on the
-  node (one ``col_gap`` long), in front of its spots. Entering either is arriving at ``r2c3``.
-- A connector node ``r2c1`` is a SUMO junction of the same id. Arriving at it is entering an edge
-  that ends there: ``r2c1.w`` (from the aisle; ``r2c8.e`` on the right side), ``r2c1.s`` (from
-  ``r1c1``, heading down/south) or ``r2c1.n`` (from ``r3c1``, heading up/north).
-- The ego departs on the edge ``entrance`` (graph node ``entrance``); it reaches the entrance
-  corner by ``r3c8.w`` (bottom-right entrance) from the junction ``gate``. Background cars leave
-  by ``exit`` and ``leave``.
-- Transit edges, which arrive at no graph node: ``r2c1-r2c2`` (from a connector into its aisle),
-  ``exit`` and ``leave``. Junctions between two aisle segments are ``r2b3`` (the boundary between
-  columns 3 and 4).
-- A spot ``r2c3u`` is two parking areas of capacity 1, one per heading, sharing the same
-  ``<space>``: ``r2c3u.e`` on lane ``r2c3.e_0`` and ``r2c3u.w`` on ``r2c3.w_0``. The spot is
-  taken when either holds a car; the controller and the traffic never let both hold one.
-  (SUMO cannot reach a parking area from the opposite edge, eclipse-sumo/sumo#15917, hence two.)
+- A connector node ``r2c1`` is a SUMO junction of the same id; so is the aisle's far end
+  ``r2c8``. The aisle ``r2`` is the edge ``r2.e`` (from ``r2c1`` to ``r2c8``) and ``r2.w``.
+- A spot node ``r2c3`` is a position on both aisle edges: its distance from the end the edge
+  starts at (:meth:`NetMap.position`). The car arrives at it when its odometer says it is there
+  (:mod:`parksim.sumo.agents` decides a little earlier, so that it can still brake).
+- Arriving at a connector node is reaching the end of the edge that leads to it: ``r2.w`` (from
+  the aisle), ``r2c1.s`` (from ``r1c1``, heading down/south) or ``r2c1.n`` (from ``r3c1``).
+- The ego departs on the edge ``entrance`` and reaches the entrance corner by ``r3c8.w``
+  (bottom-right entrance) from the junction ``gate`` (the graph's entrance node). Background cars
+  leave by ``exit`` and ``leave``.
+- A spot ``r2c3u`` is two parking areas of capacity 1, one per heading, sharing one ``<space>``:
+  ``r2c3u.e`` on lane ``r2.e_0`` and ``r2c3u.w`` on ``r2.w_0``, each ending where the stall's
+  centre is (a car stops with its front there: the graph's node). The spot is taken when
+  either holds a car; the controller and the traffic never let both hold one. (A parking area
+  belongs to one lane and SUMO cannot reach it from the opposite one, eclipse-sumo/sumo#15917,
+  hence two; SUMO's own search sees a held twin through an invisible stand-in,
+  :mod:`parksim.sumo.traffic`.)
 
 Geometry: SUMO's y axis points up, so lot y (growing from row 1 downward) is negated and row 1 is
-north. Spot sides: ``u`` is north of the aisle, ``d`` south. Scale rule: lot coordinates are
-multiplied per axis by ``sx = max(1, STALL_WIDTH / col_gap)`` and
-``sy = max(1, MIN_ROW_GAP / row_gap)``, so a lot in unit lengths (the paper's IV-A) gets
-realistic stalls and aisles in SUMO while its ids and topology stay identical; lots already in
-metres (IV-B, IV-C) are unchanged. The connector lanes sit ``END_MARGIN`` beyond the outer
-segments (the junctions eat lane length), and the gate ``GATE_LENGTH`` beyond the corner.
+north. Spot sides: ``u`` is north of the aisle, ``d`` south. A lot in metres is drawn as it is.
+A lot in unit lengths (stalls narrower than :data:`MIN_METRIC_STALL`, the paper's IV-A) has no
+metric geometry to be true to: it is drawn and measured at stall scale, ``sx = STALL_WIDTH /
+col_gap`` along the aisles and ``sy = max(1, UNIT_ROW_GAP / row_gap)`` across them, its ids and
+topology unchanged. The gate is drawn ``GATE_LENGTH`` beyond the corner and measures the graph's
+entrance edge.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import math
 import re
 import shutil
 import subprocess
@@ -55,28 +65,21 @@ if TYPE_CHECKING:
     from parksim.scenario import Scenario
 
 LANE_WIDTH = 3.2  # m, one lane of a two-way aisle
-STALL_WIDTH = 2.5  # m, the narrowest stall (along the aisle)
+STALL_WIDTH = 2.5  # m, the stall width a lot in unit lengths is drawn at (along the aisle)
 STALL_LENGTH = 5.0  # m, stall depth (across the aisle)
-MIN_ROW_GAP = 19.0  # m, as the paper's IV-B lot: two lanes, a stall each side, and room for
-# the connector junctions (shorter gaps leave connector edges shorter than 2 x v x dt)
-END_MARGIN = 12.0  # m, from an aisle's outer segment to its connector lane
-GATE_LENGTH = 12.0  # m, from the entrance corner to the gate
+MIN_METRIC_STALL = 2.0  # m: a lot whose stalls are narrower is in unit lengths, not metres
+UNIT_ROW_GAP = 19.0  # m, the row gap a unit-length lot is drawn at (the paper's IV-B lot)
+GATE_LENGTH = 12.0  # m, drawn from the entrance corner to the gate
 OUTSIDE_LENGTH = 20.0  # m, the road outside the gate, where cars enter and leave
 EDGE_SPEED = 13.89  # m/s, the nets' speed limit; vehicles are capped by their own max speed
-FORMAT = 1  # bump when the generated files change in form, so committed nets are rebuilt
+FORMAT = 2  # bump when the generated files change in form, so committed nets are rebuilt
 
 NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
-HEADINGS = ("e", "w")  # the two headings of an aisle segment
+HEADINGS = ("e", "w")  # the two headings of an aisle
 
 GATE, OUTSIDE = "gate", "outside"  # junctions of the road beyond the entrance
 EXIT_LINK = "exit"  # the edge from the exit node to the gate
-
-
-def _unit(a, b) -> tuple[float, float]:
-    """Unit vector from node ``a`` to node ``b``."""
-    length = math.hypot(b.x - a.x, b.y - a.y)
-    return ((b.x - a.x) / length, (b.y - a.y) / length)
 
 
 def netconvert_binary() -> str:
@@ -135,6 +138,18 @@ class NetFiles:
         )
 
 
+@dataclass(frozen=True)
+class EdgeSpec:
+    """One SUMO edge: its junctions, its length (the graph's), and the graph nodes on it in
+    driving order with their distances from its start (its end junction, if a graph node, last)."""
+
+    id: str
+    start: str
+    end: str
+    length: float
+    nodes: tuple[tuple[str, float], ...] = ()
+
+
 @dataclass(frozen=True, eq=False)
 class NetMap:
     """Graph <-> SUMO ids and SUMO geometry of one lot (pure: derived from the lot alone).
@@ -145,6 +160,7 @@ class NetMap:
 
     lot: Lot
     twins = True  # two parking areas per spot, one per heading
+    positional = True  # graph nodes are positions along the edges, not edges of their own
     entrance_edge = "entrance"
     leave_edge = "leave"
     exit_edges = (EXIT_LINK, "leave")  # the ways out through the gate
@@ -155,7 +171,8 @@ class NetMap:
         return (point[0] * sx, -point[1] * sy)
 
     def passed(self, prev: str, nid: str) -> tuple[str, ...]:
-        """Nodes passed between two arrivals without an edge of their own: none on a grid."""
+        """Nodes passed between two arrivals without an edge of their own (see ``positional``:
+        the agents follow positions on this net)."""
         return ()
 
     def area_for(self, spot_id: str, edge: str) -> str:
@@ -164,49 +181,33 @@ class NetMap:
 
     # --- geometry ---------------------------------------------------------------------
     @cached_property
-    def scale(self) -> tuple[float, float]:
-        col_gap, row_gap = self._gaps
-        return (max(1.0, STALL_WIDTH / col_gap), max(1.0, MIN_ROW_GAP / row_gap))
-
-    @cached_property
     def _gaps(self) -> tuple[float, float]:
         """Node spacing along the aisles and between them, as the lot was declared."""
         layout = self.lot.layout
         return (layout.col_gap, layout.row_gap)  # type: ignore[attr-defined]
 
+    @cached_property
+    def scale(self) -> tuple[float, float]:
+        """Metres per lot length along and across the aisles: 1 for a lot in metres."""
+        col_gap, row_gap = self._gaps
+        if col_gap >= MIN_METRIC_STALL:
+            return (1.0, 1.0)
+        return (STALL_WIDTH / col_gap, max(1.0, UNIT_ROW_GAP / row_gap))
+
     @property
     def segment_length(self) -> float:
-        """Length of an aisle segment in SUMO (the shortest edges of the net)."""
+        """The stall pitch along an aisle in SUMO (the width of a stall)."""
         return self._gaps[0] * self.scale[0]
 
-    @cached_property
-    def _end_of(self) -> dict[str, tuple[str, str]]:
-        """Aisle end junction -> (its aisle's name, the interior node next to it)."""
-        out: dict[str, tuple[str, str]] = {}
-        for aisle in self.lot.aisles:
-            out.setdefault(aisle.ends[0], (aisle.name, aisle.nodes[0]))
-            out.setdefault(aisle.ends[1], (aisle.name, aisle.nodes[-1]))
-        return out
-
     def xy(self, nid: str) -> tuple[float, float]:
-        """SUMO coordinates of a graph node (aisle ends: their junction ``END_MARGIN`` beyond
-        the aisle's outer segment; the entrance: the gate)."""
+        """SUMO coordinates of a graph node (the entrance: the gate, drawn ``GATE_LENGTH``
+        beyond the corner)."""
         lot = self.lot
-        node = lot.nodes[nid]
-        sx, sy = self.scale
-        half = self.segment_length / 2
         if nid == lot.entrance.id:
             corner = self.xy(lot.entrance_corner)
             step = GATE_LENGTH if self.entrance_east else -GATE_LENGTH
             return (corner[0] + step, corner[1])
-        if nid in self._end_of:
-            inner = lot.nodes[self._end_of[nid][1]]
-            ux, uy = _unit(inner, node)
-            return (
-                inner.x * sx + ux * half + ux * END_MARGIN,
-                -inner.y * sy - uy * half - uy * END_MARGIN,
-            )
-        return (node.x * sx, -node.y * sy)
+        return self.to_sumo((lot.nodes[nid].x, lot.nodes[nid].y))
 
     def spot_xy(self, spot_id: str) -> tuple[float, float]:
         """Centre of a stall: beside its node, north (``u``) or south (``d``) of the aisle."""
@@ -220,6 +221,12 @@ class NetMap:
         lot = self.lot
         return lot.nodes[lot.entrance.id].x > lot.nodes[lot.entrance_corner].x
 
+    def length(self, a: str, b: str) -> float:
+        """The move's length in SUMO metres: the graph's, at the drawing's scale."""
+        na, nb = self.lot.nodes[a], self.lot.nodes[b]
+        sx, sy = self.scale
+        return float(((nb.x - na.x) * sx) ** 2 + ((nb.y - na.y) * sy) ** 2) ** 0.5
+
     # --- ids --------------------------------------------------------------------------
     @cached_property
     def _spots(self) -> dict:
@@ -227,25 +234,6 @@ class NetMap:
 
     def spot(self, spot_id: str):
         return self._spots[spot_id]
-
-    @cached_property
-    def _arrivals(self) -> dict[str, str]:
-        """Edge id -> the graph node entering it arrives at."""
-        out = {self.lot.entrance.id: self.lot.entrance.id}
-        for a, nbrs in self.lot.neighbors.items():
-            for b in nbrs:
-                if self.lot.nodes[b].kind != "entrance":
-                    out[self.arrival_edge(a, b)] = b
-        return out
-
-    def node_of_edge(self, edge: str) -> str | None:
-        """The graph node an edge arrives at; None for transit and internal edges."""
-        return self._arrivals.get(edge)
-
-    @staticmethod
-    def boundary(aisle: str, k: int) -> str:
-        """Junction after the ``k``-th segment of an aisle (the ends of aisle segments)."""
-        return f"{aisle}b{k}"
 
     def heading(self, a: str, b: str) -> str:
         """Compass heading of the move ``a`` -> ``b`` (lot y grows southward)."""
@@ -255,16 +243,30 @@ class NetMap:
             return "e" if dx > 0 else "w"
         return "s" if dy > 0 else "n"
 
-    def arrival_edge(self, prev: str, nid: str) -> str:
-        """The SUMO edge whose entry is arriving at ``nid`` from ``prev``."""
+    @staticmethod
+    def aisle_edge(aisle_name: str, heading: str) -> str:
+        return f"{aisle_name}.{heading}"
+
+    def edge_of_move(self, prev: str, nid: str) -> str:
+        """The SUMO edge on which the move ``prev`` -> ``nid`` ends (it holds ``nid``)."""
+        lot = self.lot
+        aisle = lot.aisle_of(nid) if lot.aisle_of(nid) is not None else lot.aisle_of(prev)
+        if aisle is not None:
+            return self.aisle_edge(lot.aisle(aisle).name, self.heading(prev, nid))
         return f"{nid}.{self.heading(prev, nid)}"
 
+    def arrival_edge(self, prev: str, nid: str) -> str:
+        """The SUMO edge that holds ``nid`` when arriving from ``prev``."""
+        return self.edge_of_move(prev, nid)
+
     def move_edges(self, prev: str, nid: str) -> list[str]:
-        """SUMO edges driven after the arrival edge of ``prev`` to arrive at ``nid``."""
-        lot = self.lot
-        if lot.aisle_of(prev) is None and lot.aisle_of(nid) is not None:
-            return [f"{prev}-{nid}", self.arrival_edge(prev, nid)]
-        return [self.arrival_edge(prev, nid)]
+        """SUMO edges to drive after the one holding ``prev`` to arrive at ``nid``: none when
+        both are on one edge (along an aisle, or to its far end)."""
+        if self.lot.nodes[prev].kind == "entrance":
+            return [self.edge_of_move(prev, nid)]
+        if self.lot.aisle_of(prev) is not None:
+            return []
+        return [self.edge_of_move(prev, nid)]
 
     def areas_of_spot(self, spot_id: str) -> tuple[str, str]:
         return tuple(f"{spot_id}.{h}" for h in HEADINGS)  # type: ignore[return-value]
@@ -275,14 +277,30 @@ class NetMap:
 
     def lane_of_area(self, area: str) -> str:
         spot, heading = area.split(".", 1)
-        return f"{self.spot(spot).node}.{heading}_0"
+        aisle = self.lot.aisle_of(self.spot(spot).node)
+        assert aisle is not None
+        return f"{self.aisle_edge(self.lot.aisle(aisle).name, heading)}_0"
 
-    def areas_on_edge(self, edge: str) -> tuple[str, ...]:
-        """The parking areas beside an edge (empty unless it is an aisle segment)."""
-        node = self.node_of_edge(edge)
-        if node is None or self.lot.nodes[node].kind != "spot" or edge[-1] not in HEADINGS:
-            return ()
-        return tuple(f"{node}{side}.{edge[-1]}" for side in self.lot.nodes[node].sides)
+    def position(self, nid: str, edge: str) -> float:
+        """Distance of a graph node from the start of the SUMO edge that holds it."""
+        for node, pos in self._edge_nodes[edge]:
+            if node == nid:
+                return pos
+        raise KeyError(f"{nid} is not on {edge}")
+
+    def edge_nodes(self, edge: str) -> tuple[tuple[str, float], ...]:
+        """The graph nodes along ``edge`` in driving order, with their distances from its start
+        (its end junction last; nothing for the roads outside the lot)."""
+        return self._edge_nodes.get(edge, ())
+
+    @cached_property
+    def _edge_nodes(self) -> dict[str, tuple[tuple[str, float], ...]]:
+        return {e.id: e.nodes for e in self.edge_specs}
+
+    def node_of_edge(self, edge: str) -> str | None:
+        """The first graph node on an edge; None for the roads outside and internal edges."""
+        nodes = self.edge_nodes(edge)
+        return nodes[0][0] if nodes else None
 
     @cached_property
     def all_areas(self) -> tuple[str, ...]:
@@ -290,8 +308,8 @@ class NetMap:
 
     @cached_property
     def node_edges(self) -> tuple[str, ...]:
-        """Every edge that arrives at a graph node (the ego's decision points)."""
-        return tuple(e for e, *_ in self._edge_specs() if self.node_of_edge(e) is not None)
+        """Every edge that holds a graph node (where SUMO's rerouter acts)."""
+        return tuple(e.id for e in self.edge_specs if e.nodes)
 
     @staticmethod
     def is_lefthand(area: str) -> bool:
@@ -303,49 +321,57 @@ class NetMap:
     def _junctions(self) -> list[tuple[str, float, float]]:
         lot = self.lot
         out = []
-        half = self.segment_length / 2
+        seen: set[str] = set()
         for aisle in lot.aisles:
             for end in aisle.ends:
-                out.append((end, *self.xy(end)))
-            span = aisle.span(0)
-            for k in range(1, len(span)):
-                x = (
-                    self.xy(span[k])[0] - half
-                    if k < len(span) - 2
-                    else (self.xy(span[k - 1])[0] + half)
-                )
-                out.append((self.boundary(aisle.name, k), x, self.xy(aisle.ends[0])[1]))
+                if end not in seen:
+                    seen.add(end)
+                    out.append((end, *self.xy(end)))
         gx, gy = self.xy(lot.entrance.id)
         out.append((GATE, gx, gy))
         out.append((OUTSIDE, gx + (OUTSIDE_LENGTH if self.entrance_east else -OUTSIDE_LENGTH), gy))
         return out
 
-    def _edge_specs(self) -> list[tuple[str, str, str]]:
-        """(edge id, from junction, to junction)."""
+    @cached_property
+    def edge_specs(self) -> tuple[EdgeSpec, ...]:
+        """Every edge of the net, in a fixed order."""
         lot = self.lot
         entrance, corner = lot.entrance.id, lot.entrance_corner
-        out: list[tuple[str, str, str]] = [(entrance, OUTSIDE, GATE)]
-        out.append((self.arrival_edge(entrance, corner), GATE, corner))
-        out += [(EXIT_LINK, lot.exit.node, GATE), (lot.exit.id, GATE, OUTSIDE)]
+        gate = self.length(entrance, corner)
+        out = [
+            EdgeSpec(entrance, OUTSIDE, GATE, OUTSIDE_LENGTH),
+            EdgeSpec(self.edge_of_move(entrance, corner), GATE, corner, gate, ((corner, gate),)),
+            EdgeSpec(EXIT_LINK, lot.exit.node, GATE, gate),
+            EdgeSpec(lot.exit.id, GATE, OUTSIDE, OUTSIDE_LENGTH),
+        ]
         for aisle in lot.aisles:
-            span = aisle.span(0)
-            for k in range(1, len(span) - 1):
-                west, east = self.boundary(aisle.name, k), self.boundary(aisle.name, k + 1)
-                nid = span[k]
-                out += [(f"{nid}.e", west, east), (f"{nid}.w", east, west)]
-            left, right = aisle.ends
-            first, last = self.boundary(aisle.name, 1), self.boundary(aisle.name, len(span) - 1)
-            out += [
-                (self.arrival_edge(span[1], left), first, left),
-                (f"{left}-{span[1]}", left, first),
-                (self.arrival_edge(span[-2], right), last, right),
-                (f"{right}-{span[-2]}", right, last),
-            ]
-            for end in aisle.ends:
-                for prev in lot.predecessors[end]:
-                    if lot.aisle_of(prev) is None and lot.nodes[prev].kind != "entrance":
-                        out.append((self.arrival_edge(prev, end), prev, end))
-        return out
+            for side, heading in ((0, "e"), (1, "w")):
+                span = aisle.span(side)
+                if self.heading(span[0], span[1]) != heading:
+                    side = 1 - side
+                    span = aisle.span(side)
+                nodes, run = [], 0.0
+                for a, b in zip(span, span[1:], strict=False):
+                    run += self.length(a, b)
+                    nodes.append((b, run))
+                out.append(
+                    EdgeSpec(
+                        self.aisle_edge(aisle.name, heading), span[0], span[-1], run, tuple(nodes)
+                    )
+                )
+        done = {(e.start, e.end) for e in out}
+        for a, nbrs in lot.neighbors.items():
+            for b in nbrs:
+                if lot.aisle_of(a) is not None or lot.aisle_of(b) is not None:
+                    continue
+                if lot.nodes[a].kind == "entrance" or lot.nodes[b].kind == "entrance":
+                    continue
+                if (a, b) in done:
+                    continue
+                done.add((a, b))
+                step = self.length(a, b)
+                out.append(EdgeSpec(self.edge_of_move(a, b), a, b, step, ((b, step),)))
+        return tuple(out)
 
     def plain_nodes(self) -> str:
         lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<nodes>"]
@@ -356,10 +382,10 @@ class NetMap:
 
     def plain_edges(self) -> str:
         lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<edges>"]
-        for eid, a, b in self._edge_specs():
+        for e in self.edge_specs:
             lines.append(
-                f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="1" speed="{EDGE_SPEED}"'
-                f' width="{LANE_WIDTH}"/>'
+                f'    <edge id="{e.id}" from="{e.start}" to="{e.end}" numLanes="1"'
+                f' speed="{EDGE_SPEED}" width="{LANE_WIDTH}" length="{e.length:.4f}"/>'
             )
         lines.append("</edges>")
         return "\n".join(lines) + "\n"
@@ -381,22 +407,23 @@ def _strip_header(path: Path) -> None:
     path.write_text(text, encoding="utf-8")
 
 
-def _parking_areas(netmap: NetMap, net_path: Path) -> str:
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_path))
+def _parking_areas(netmap: NetMap) -> str:
+    """One area per stall and heading: its access segment is the stall's width of the lane,
+    ending at the stall's centre (where a car stops: the graph's node), its place the stall."""
+    width = netmap.segment_length
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<additional>"]
     for spot in netmap.lot.spots:
         sx, sy = netmap.spot_xy(spot.id)
         angle = 0 if spot.side == "u" else 180
         for area in netmap.areas_of_spot(spot.id):
             lane_id = netmap.lane_of_area(area)
-            lane = net.getLane(lane_id)
+            end = netmap.position(spot.node, lane_id.rsplit("_", 1)[0])
             lefthand = ' lefthand="true"' if netmap.is_lefthand(area) else ""
+            start = max(0.0, end - width)
             lines.append(
-                f'    <parkingArea id="{area}" lane="{lane_id}" startPos="0.00"'
-                f' endPos="{lane.getLength():.2f}" roadsideCapacity="0"{lefthand}'
-                f' width="{STALL_WIDTH}" length="{STALL_LENGTH}" friendlyPos="true">'
+                f'    <parkingArea id="{area}" lane="{lane_id}" startPos="{start:.2f}"'
+                f' endPos="{end:.2f}" roadsideCapacity="0"{lefthand}'
+                f' width="{width:g}" length="{STALL_LENGTH}">'
             )
             lines.append(f'        <space x="{sx:.2f}" y="{sy:.2f}" angle="{angle}"/>')
             lines.append("    </parkingArea>")
@@ -456,18 +483,20 @@ def build_net(lot: Lot, directory: str | Path, name: str) -> NetFiles:
         files.net.name,
         "--no-warnings",
         "true",
-        "--default.junctions.radius",
-        "4",
         "--offset.disable-normalization",
         "true",
-        "--no-turnarounds",
+        "--no-internal-links",  # a car crosses a junction at its node, as on the graph
+        "true",
+        "--no-turnarounds",  # the planner never turns in an aisle, nor SUMO's own cars ...
+        "true",
+        "--no-turnarounds.except-deadend",  # ... but at a dead end (a one-row lot's far end)
         "true",
     ]
     done = subprocess.run(cmd, cwd=directory, capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"netconvert failed for {name}: {done.stderr.strip()}")
     _strip_header(files.net)
-    files.additional.write_text(_parking_areas(netmap, files.net), encoding="utf-8")
+    files.additional.write_text(_parking_areas(netmap), encoding="utf-8")
     files.rerouter.write_text(rerouter_xml(netmap), encoding="utf-8")
     files.config.write_text(_config(files), encoding="utf-8")
     key = _layout_key(lot) | {"digest": layout_digest(lot)}

@@ -107,6 +107,7 @@ class Traffic:
             vt.copy("DEFAULT_VEHTYPE", SHADOW_TYPE)
             vt.setLength(SHADOW_TYPE, 1.0)
             vt.setMinGap(SHADOW_TYPE, 0.0)
+            vt.setColor(SHADOW_TYPE, (0, 0, 0, 0))  # a stand-in for a count: never drawn
 
     def stay(self) -> float:
         s = self.settings
@@ -246,13 +247,19 @@ class Traffic:
         return self._spot_ids[i]
 
     def _nearest_area(self, origin: str, spot: str) -> tuple[str, tuple[str, ...]]:
-        """The spot's area reached by the shorter route from ``origin``, with that route."""
+        """The spot's area reached by the shorter route from ``origin``, with that route (an
+        area that cannot be reached is skipped; none reachable is an error)."""
         best = None
         for area in self._all_areas[spot]:
-            path = self._path(origin, self._edge_of(area))
+            try:
+                path = self._path(origin, self._edge_of(area))
+            except RuntimeError:
+                continue
             if best is None or len(path) < len(best[1]):
                 best = (area, path)
-        return best  # type: ignore[return-value]
+        if best is None:
+            raise RuntimeError(f"no route from {origin} to spot {spot} in the SUMO lot")
+        return best
 
     def _arrive(self, due: float, exclude: Collection[str]) -> None:
         self.arrivals += 1

@@ -31,6 +31,7 @@ class UserNetMap:
 
     source: SumoLot
     twins = False  # one parking area per place (no twin areas to mirror)
+    positional = False  # each planner node is entered with an edge of its own
 
     @property
     def lot(self) -> Lot:

@@ -1,63 +1,21 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <edges>
-    <edge id="entrance" from="outside" to="gate" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c8.w" from="gate" to="r3c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="exit" from="r3c8" to="gate" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="leave" from="gate" to="outside" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c2.e" from="r1b1" to="r1b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c2.w" from="r1b2" to="r1b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c3.e" from="r1b2" to="r1b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c3.w" from="r1b3" to="r1b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c4.e" from="r1b3" to="r1b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c4.w" from="r1b4" to="r1b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c5.e" from="r1b4" to="r1b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c5.w" from="r1b5" to="r1b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c6.e" from="r1b5" to="r1b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c6.w" from="r1b6" to="r1b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c7.e" from="r1b6" to="r1b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c7.w" from="r1b7" to="r1b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c1.w" from="r1b1" to="r1c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c1-r1c2" from="r1c1" to="r1b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c8.e" from="r1b7" to="r1c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c8-r1c7" from="r1c8" to="r1b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c1.n" from="r2c1" to="r1c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c8.n" from="r2c8" to="r1c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c2.e" from="r2b1" to="r2b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c2.w" from="r2b2" to="r2b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c3.e" from="r2b2" to="r2b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c3.w" from="r2b3" to="r2b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c4.e" from="r2b3" to="r2b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c4.w" from="r2b4" to="r2b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c5.e" from="r2b4" to="r2b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c5.w" from="r2b5" to="r2b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c6.e" from="r2b5" to="r2b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c6.w" from="r2b6" to="r2b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c7.e" from="r2b6" to="r2b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c7.w" from="r2b7" to="r2b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1.w" from="r2b1" to="r2c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1-r2c2" from="r2c1" to="r2b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c8.e" from="r2b7" to="r2c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c8-r2c7" from="r2c8" to="r2b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1.s" from="r1c1" to="r2c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1.n" from="r3c1" to="r2c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c8.s" from="r1c8" to="r2c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c8.n" from="r3c8" to="r2c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c2.e" from="r3b1" to="r3b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c2.w" from="r3b2" to="r3b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c3.e" from="r3b2" to="r3b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c3.w" from="r3b3" to="r3b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c4.e" from="r3b3" to="r3b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c4.w" from="r3b4" to="r3b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c5.e" from="r3b4" to="r3b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c5.w" from="r3b5" to="r3b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c6.e" from="r3b5" to="r3b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c6.w" from="r3b6" to="r3b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c7.e" from="r3b6" to="r3b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c7.w" from="r3b7" to="r3b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1.w" from="r3b1" to="r3c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1-r3c2" from="r3c1" to="r3b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c8.e" from="r3b7" to="r3c8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c8-r3c7" from="r3c8" to="r3b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1.s" from="r2c1" to="r3c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c8.s" from="r2c8" to="r3c8" numLanes="1" speed="13.89" width="3.2"/>
+    <edge id="entrance" from="outside" to="gate" numLanes="1" speed="13.89" width="3.2" length="20.0000"/>
+    <edge id="r3c8.w" from="gate" to="r3c8" numLanes="1" speed="13.89" width="3.2" length="2.5000"/>
+    <edge id="exit" from="r3c8" to="gate" numLanes="1" speed="13.89" width="3.2" length="2.5000"/>
+    <edge id="leave" from="gate" to="outside" numLanes="1" speed="13.89" width="3.2" length="20.0000"/>
+    <edge id="r1.e" from="r1c1" to="r1c8" numLanes="1" speed="13.89" width="3.2" length="17.5000"/>
+    <edge id="r1.w" from="r1c8" to="r1c1" numLanes="1" speed="13.89" width="3.2" length="17.5000"/>
+    <edge id="r2.e" from="r2c1" to="r2c8" numLanes="1" speed="13.89" width="3.2" length="17.5000"/>
+    <edge id="r2.w" from="r2c8" to="r2c1" numLanes="1" speed="13.89" width="3.2" length="17.5000"/>
+    <edge id="r3.e" from="r3c1" to="r3c8" numLanes="1" speed="13.89" width="3.2" length="17.5000"/>
+    <edge id="r3.w" from="r3c8" to="r3c1" numLanes="1" speed="13.89" width="3.2" length="17.5000"/>
+    <edge id="r2c1.s" from="r1c1" to="r2c1" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r2c8.s" from="r1c8" to="r2c8" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r1c1.n" from="r2c1" to="r1c1" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r3c1.s" from="r2c1" to="r3c1" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r1c8.n" from="r2c8" to="r1c8" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r3c8.s" from="r2c8" to="r3c8" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r2c1.n" from="r3c1" to="r2c1" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
+    <edge id="r2c8.n" from="r3c8" to="r2c8" numLanes="1" speed="13.89" width="3.2" length="19.0000"/>
 </edges>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <additional>
-    <rerouter id="parking" edges="entrance r3c7.w r1c2.e r1c2.w r1c3.e r1c3.w r1c4.e r1c4.w r1c5.e r1c5.w r1c6.e r1c6.w r1c1.w r1c7.e r1c1.n r1c7.n r2c2.e r2c2.w r2c3.e r2c3.w r2c4.e r2c4.w r2c5.e r2c5.w r2c6.e r2c6.w r2c1.w r2c7.e r2c1.s r2c1.n r2c7.s r2c7.n r3c2.e r3c2.w r3c3.e r3c3.w r3c4.e r3c4.w r3c5.e r3c5.w r3c6.e r3c6.w r3c1.w r3c7.e r3c1.s r3c7.s" vTypes="ego">
+    <rerouter id="parking" edges="r3c7.w r1.e r1.w r2.e r2.w r3.e r3.w r2c1.s r2c7.s r1c1.n r3c1.s r1c7.n r3c7.s r2c1.n r2c7.n" vTypes="ego">
         <interval begin="0" end="1e9">
             <parkingAreaReroute id="r1c2u.e" visible="false"/>
             <parkingAreaReroute id="r1c2u.w" visible="false"/>

@@ -22,7 +22,7 @@ def take_while_deciding(node: str):
         if knowledge.here != node or "taken" in state:
             return
         api = run.api
-        heading = api.vehicle.getRoadID("ego").rsplit(".", 1)[1]
+        heading = run.node_edge.rsplit(".", 1)[1]  # the aisle edge beside the node
         spots = run.world.free_spots_at(node)
         state["taken"] = spots
         for i, spot in enumerate(spots):
@@ -81,7 +81,7 @@ def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
     the background car first in SUMO's list: the ego keeps the spot it booked, the other car
     moves on, and the counter is what the stalls hold at every step."""
     sc = inline(SMALL, {"mode": "fixed", "free": ["r1c2u", "r1c2d", "r1c3u"]})
-    spot, twin = "r1c2u", "r1c2u.w"  # meek books r1c2u.e and starts parking at t = 25 s
+    spot, twin = "r1c2u", "r1c2u.w"  # meek books r1c2u.e and starts parking at t = 19 s
     log: dict = {"starts": [], "bad": []}
 
     def hook(run, knowledge):
@@ -93,12 +93,12 @@ def test_a_car_parking_in_the_twin_area_in_the_egos_step_gives_way(inline):
         # the very step the ego reaches its own (found by trying the release times)
         api.vehicle.add(
             "a999",
-            traffic._route_id(traffic._path("r1c2.w", "leave")),
+            traffic._route_id(traffic._path("r1.w", "leave")),
             typeID="bg",
             departPos="0.3",
             departSpeed="0",
         )
-        api.vehicle.setStop("a999", "r1c2.w", pos=0.4, laneIndex=0, duration=-1, until=23.0)
+        api.vehicle.setStop("a999", "r1.w", pos=0.4, laneIndex=0, duration=-1, until=15.0)
         api.vehicle.setParkingAreaStop("a999", twin, duration=1e5)
         traffic.claims[spot], traffic.holding["a999"] = "a999", spot
         step = run.world.step

@@ -179,7 +179,7 @@ def take_the_spot_at_entry(log: list):
         log.append(knowledge)
         if len(log) == 1:
             api = run.api
-            api.route.add("thief_route", list(api.simulation.findRoute("r1c3.e", "leave").edges))
+            api.route.add("thief_route", list(api.simulation.findRoute("r1.e", "leave").edges))
             api.vehicle.add("thief", "thief_route", departPos="stop")
             api.vehicle.setParkingAreaStop("thief", "r1c3u.e", duration=1e5)
 
@@ -211,7 +211,7 @@ def test_sumo_reroute_in_a_lot_full_under_it_gives_up_a_patience_after_its_lap(
     assert record.free_at_entry == 1 and math.isnan(record.cost)
     lap_end = first_lap_end_s(log)
     assert set(sc.lot().searched_aisles) <= {sc.lot().aisle_of(n) for n in record.path}
-    assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
+    assert 8.0 < lap_end < 20.0, "one lap of the small lot (about 43 m at up to 4 m/s)"
     if arrivals_per_hour == 0:
         assert record.search_time_s == pytest.approx(lap_end + PATIENCE_S)
         assert record.laps == 1
@@ -237,7 +237,7 @@ def test_a_lap_without_parking_starts_a_new_lap_then_gives_up(inline):
     lap_end = first_lap_end_s(log)
     first_lap = [k for k in log if k.lap_start == 0][-1].path
     assert set(sc.lot().searched_aisles) <= {sc.lot().aisle_of(n) for n in first_lap}
-    assert 15.0 < lap_end < 40.0, "one lap of the small lot (about 77 m at up to 4 m/s)"
+    assert 8.0 < lap_end < 20.0, "one lap of the small lot (about 43 m at up to 4 m/s)"
     dt = sumo_step(sc)
     assert lap_end + PATIENCE_S < record.search_time_s <= lap_end + PATIENCE_S + dt + 1e-9
     assert record.row()["outcome"] == "no_spot"
