@@ -579,13 +579,14 @@ def test_a_sweep_nothing_can_run_is_refused_before_it_starts(tmp_path, capsys, a
 
 
 def test_an_ego_too_fast_to_stop_in_sumo_is_refused_before_it_runs(tmp_path, capsys):
-    """At 10 m/s the ego needs 11 m to stop: more than the lot's 5 m segments (SUMO backend)."""
+    """At 15 m/s the ego needs 25 m to stop and 7.5 m more to read a decision: more than the
+    20 m it drives before the gate (SUMO backend, 0.5 s step)."""
     scenario = tmp_path / "fast.toml"
-    scenario.write_text(LOT + "col_gap = 5.0\n[episode]\nspeed_mps = 10\n")
+    scenario.write_text(LOT + "col_gap = 5.0\n[episode]\nspeed_mps = 15\n")
     message = bad_input(capsys, ["run", str(scenario), "--backend", "sumo"])
-    assert "episode.speed_mps: expected at most 6.71 on the SUMO backend" in message
+    assert "episode.speed_mps: expected at most 11.2 on the SUMO backend" in message
     out = tmp_path / "out.csv"
     message = bad_input(
         capsys, ["sweep", str(scenario), "--backend", "sumo", "--seeds", "1", "--out", str(out)]
     )
-    assert "episode.speed_mps: expected at most 6.71" in message and not out.exists()
+    assert "episode.speed_mps: expected at most 11.2" in message and not out.exists()

@@ -13,7 +13,8 @@ Without a population (the single-ego episode) the lot is static: no background t
 lap complete without parking ends the search (nothing will free up). With a population, the
 background traffic of :mod:`parksim.episodes.graph_traffic` runs beside the searchers, each
 searcher leaves after its stay, and a searcher that drove every aisle starts a new lap as in
-SUMO (giving up ``patience_s`` after the first).
+SUMO (giving up ``patience_s`` after the first), unless the lap ends at a dead end (a one-row
+lot's far end, where no U-turn is allowed): there the search ends as in a static lot.
 """
 
 from __future__ import annotations
@@ -256,7 +257,8 @@ class GraphAgent:
                 world.wake(now + self.stay_s, lambda: world.release(spot))
             return
         if decision.next is None:  # every aisle driven without parking
-            if not world.dynamic:  # a static lot has nothing left to find
+            dead_end = not self.lot.next_nodes(knowledge.prev, knowledge.here)  # no U-turn
+            if not world.dynamic or dead_end:  # a static lot has nothing left to find
                 self._finish("no_spot", self._elapsed() + self.patience)
                 return
             log.lap_complete(now)

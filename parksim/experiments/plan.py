@@ -147,28 +147,29 @@ def realised_occupancy(scenario: Scenario) -> float:
     return occupancy_key(1.0 - free_spot_count(lot, scenario.occupancy) / lot.n_spots)
 
 
-SUMO_DECEL = 4.5  # m/s^2: the deceleration of SUMO's DEFAULT_VEHTYPE, which the ego copies
-
-
 def check_sumo_speed(scenario: Scenario) -> None:
-    """Refuse an ego speed at which SUMO cannot stop the car within one aisle segment.
+    """Refuse an ego speed at which SUMO cannot stop the car for the first stall it passes.
 
-    A faster ego is told about a free spot too late to brake for it and drives past every one
-    (the episode would end ``no_spot`` with spots free): v^2 / (2 decel) must fit in a segment.
+    The ego decides at a node a braking distance and a step ahead of it
+    (:func:`parksim.sumo.controller.decision_lead`); it enters at the start of the road outside
+    the gate, so that lead must fit in that road, or a free stall next to the entrance would be
+    sensed too late to brake for (the episode would differ from the graph's).
     """
-    from parksim.sumo.netgen import NetMap
+    from parksim.sumo.controller import DECEL, LEAD_MARGIN, decision_lead
+    from parksim.sumo.netgen import OUTSIDE_LENGTH
 
     if scenario.network is not None:  # a network's lanes: the car books the places still ahead
         return
-    segment = NetMap(scenario.lot()).segment_length
-    fastest = math.sqrt(2 * SUMO_DECEL * segment)
-    speed = scenario.episode.speed_mps
-    if speed > fastest:
-        raise PlanError(
-            f"{scenario.source}: episode.speed_mps: expected at most {fastest:.3g} on the SUMO"
-            f" backend for this lot (the ego must be able to stop within one {segment:g} m aisle"
-            f" segment), got {speed:g}"
-        )
+    speed, dt = scenario.episode.speed_mps, scenario.traffic.step_length
+    if decision_lead(speed, dt) <= OUTSIDE_LENGTH:
+        return
+    room = OUTSIDE_LENGTH - LEAD_MARGIN  # v^2 / (2 decel) + v dt = room, solved for v
+    fastest = DECEL * (math.sqrt(dt**2 + 2 * room / DECEL) - dt)
+    raise PlanError(
+        f"{scenario.source}: episode.speed_mps: expected at most {fastest:.3g} on the SUMO"
+        f" backend with a {dt:g} s step (the ego must be able to brake for a stall within the"
+        f" {OUTSIDE_LENGTH:g} m it drives before the gate), got {speed:g}"
+    )
 
 
 SUMO_MODULES = ("libsumo", "sumolib")

@@ -80,8 +80,9 @@ class EpisodeSettings:
     speed_mps: float = knob(
         "float",
         4.0,
-        "Ego speed in the lot (graph backend's clock; SUMO's max speed). On the SUMO backend at"
-        " most sqrt(2 x 4.5 m/s^2 x the aisle segment), so that the ego can stop for a spot.",
+        "Ego speed in the lot (graph backend's clock; SUMO's max speed). On the SUMO backend"
+        " its braking distance (4.5 m/s^2) plus one step must fit in the 20 m road before the"
+        " gate (11.2 m/s at a 0.5 s step), so that the ego can stop for any stall.",
         minimum=MIN_SPEED_MPS,
         maximum=MAX_SPEED_MPS,
     )
@@ -160,8 +161,8 @@ class TrafficSettings:
     step_length: float = knob(
         "float",
         0.5,
-        "SUMO: simulation step (s); halved as needed so that the shortest edge is at least"
-        " 2 x speed x step long (SUMO refuses steps under 1 ms).",
+        "SUMO: simulation step (s); on a network read from files halved as needed so that its"
+        " shortest edge is at least 2 x speed x step long (SUMO refuses steps under 1 ms).",
         minimum=MIN_STEP_S,
         maximum=MAX_STEP_S,
     )

@@ -1,9 +1,10 @@
 """The SUMO backend: network generation, background traffic, the world and its agents.
 
-``netgen`` builds a SUMO network from a lot's layout (one edge per graph node and heading),
-``controller`` starts SUMO, ``traffic`` runs the background cars, ``agents`` are the searching
-vehicles (planner-driven or SUMO's own reroute), and ``backend`` is the running simulation as a
-world for :mod:`parksim.episodes` (found there by name). Planners never import this package.
+``netgen`` builds a SUMO network from a lot's layout (one edge per aisle and heading, every edge
+as long as on the graph), ``controller`` starts SUMO, ``traffic`` runs the background cars,
+``agents`` are the searching vehicles (planner-driven or SUMO's own reroute), and ``backend`` is
+the running simulation as a world for :mod:`parksim.episodes` (found there by name). Planners
+never import this package.
 """
 
 from __future__ import annotations

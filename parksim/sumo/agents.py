@@ -308,8 +308,9 @@ class PlannerAgent(SumoAgent):
                 self.api.vehicle.setRoute(self.vehicle, [edge, *ahead])
                 self.knowledge, self.expected = knowledge, decision.next
                 return
-            # the lap is complete without parking
-            if world.frozen:
+            # the lap is complete without parking; in a frozen lot, or at a dead end (the far
+            # end of a one-row lot: no U-turn, as on the graph), the search ends there
+            if world.frozen or not self.lot.next_nodes(knowledge.prev, knowledge.here):
                 self.knowledge, self.expected = knowledge, None
                 log.finish(
                     "no_spot",

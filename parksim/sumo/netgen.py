@@ -72,7 +72,7 @@ UNIT_ROW_GAP = 19.0  # m, the row gap a unit-length lot is drawn at (the paper's
 GATE_LENGTH = 12.0  # m, drawn from the entrance corner to the gate
 OUTSIDE_LENGTH = 20.0  # m, the road outside the gate, where cars enter and leave
 EDGE_SPEED = 13.89  # m/s, the nets' speed limit; vehicles are capped by their own max speed
-FORMAT = 2  # bump when the generated files change in form, so committed nets are rebuilt
+FORMAT = 4  # bump when the generated files change in form, so committed nets are rebuilt
 
 NETS_DIR = Path(__file__).resolve().parents[2] / "sumo_nets"
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
@@ -376,7 +376,8 @@ class NetMap:
     def plain_nodes(self) -> str:
         lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<nodes>"]
         for jid, x, y in self._junctions():
-            lines.append(f'    <node id="{jid}" x="{x:.2f}" y="{y:.2f}" type="priority"/>')
+            fringe = ' fringe="outer"' if jid == OUTSIDE else ""  # the world beyond the lot
+            lines.append(f'    <node id="{jid}" x="{x:.2f}" y="{y:.2f}" type="priority"{fringe}/>')
         lines.append("</nodes>")
         return "\n".join(lines) + "\n"
 
@@ -487,9 +488,11 @@ def build_net(lot: Lot, directory: str | Path, name: str) -> NetFiles:
         "true",
         "--no-internal-links",  # a car crosses a junction at its node, as on the graph
         "true",
-        "--no-turnarounds",  # the planner never turns in an aisle, nor SUMO's own cars ...
+        # no U-turns, as on the graph, but at a dead end (a one-row lot's far end), where a
+        # car SUMO routes must turn to get out; the planner never asks for one
+        "--no-turnarounds.except-deadend",
         "true",
-        "--no-turnarounds.except-deadend",  # ... but at a dead end (a one-row lot's far end)
+        "--no-turnarounds.fringe",  # nor where cars leave: they are gone
         "true",
     ]
     done = subprocess.run(cmd, cwd=directory, capture_output=True, text=True)

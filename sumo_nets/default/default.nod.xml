@@ -13,5 +13,5 @@
     <node id="r6c1" x="0.00" y="-80.00" type="priority"/>
     <node id="r6c27" x="65.00" y="-80.00" type="priority"/>
     <node id="gate" x="77.00" y="-80.00" type="priority"/>
-    <node id="outside" x="97.00" y="-80.00" type="priority"/>
+    <node id="outside" x="97.00" y="-80.00" type="priority" fringe="outer"/>
 </nodes>

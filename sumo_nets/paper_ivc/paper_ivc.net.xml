@@ -99,7 +99,7 @@
         <request index="0" response="00" foes="00"/>
         <request index="1" response="00" foes="00"/>
     </junction>
-    <junction id="outside" type="dead_end" x="83.30" y="-76.00" incLanes="leave_0" intLanes="" shape="83.30,-76.00 83.30,-79.20 83.30,-76.00"/>
+    <junction id="outside" type="dead_end" x="83.30" y="-76.00" incLanes="leave_0" intLanes="" shape="83.30,-76.00 83.30,-79.20 83.30,-76.00" fringe="outer"/>
     <junction id="r1c1" type="priority" x="0.00" y="0.00" incLanes="r1.w_0 r1c1.n_0" intLanes="" shape="3.20,3.20 3.20,-3.20 -3.20,-3.20 -2.49,0.36 -1.60,1.60 -0.36,2.49 1.24,3.02">
         <request index="0" response="00" foes="00"/>
         <request index="1" response="00" foes="00"/>

@@ -11,5 +11,5 @@
     <node id="r5c1" x="0.00" y="-76.00" type="priority"/>
     <node id="r5c20" x="51.30" y="-76.00" type="priority"/>
     <node id="gate" x="63.30" y="-76.00" type="priority"/>
-    <node id="outside" x="83.30" y="-76.00" type="priority"/>
+    <node id="outside" x="83.30" y="-76.00" type="priority" fringe="outer"/>
 </nodes>

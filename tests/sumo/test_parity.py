@@ -1,4 +1,5 @@
-"""With the background frozen, SUMO and the graph agree: same occupancy, same decisions."""
+"""With the background frozen, SUMO and the graph agree: same occupancy, same decisions, and the
+same path is as long on both (the SUMO lot measures the planner's lengths)."""
 
 from __future__ import annotations
 
@@ -8,11 +9,27 @@ import pytest
 
 from parksim.episode import run_episode
 from parksim.planners import strategy_names
+from parksim.sumo.netgen import NetMap
 
 pytestmark = pytest.mark.sumo
 
 STRATEGIES = [s for s in strategy_names("graph") if s != "random"]
-CASES = [("paper_iva", 0), ("paper_ivb", 0), ("paper_ivc", 0), ("paper_ivc", 1), ("paper_ivc", 2)]
+CASES = [
+    ("paper_iva", 0),
+    ("paper_ivb", 0),
+    ("paper_ivc", 0),
+    ("paper_ivc", 1),
+    ("paper_ivc", 2),
+    ("default", 0),
+    ("default", 1),
+]
+DRIVE_TOLERANCE = 0.02  # relative: SUMO's drive_m against the graph path's length
+
+
+def path_metres(sc, path) -> float:
+    """The graph path's length in SUMO metres (a lot in unit lengths is drawn at stall scale)."""
+    netmap = NetMap(sc.lot())
+    return sum(netmap.length(a, b) for a, b in zip(path, path[1:], strict=False))
 
 
 @pytest.mark.parametrize("name,seed", CASES)
@@ -33,6 +50,26 @@ def test_frozen_sumo_parks_where_the_graph_parks(name, seed, strategy, scenario)
     assert sumo.laps == graph.laps == 1
     assert sumo.backend == "sumo" and sumo.sumo_version
     assert sumo.drive_m > 0 and sumo.search_time_s > 0 and sumo.walk_m > 0
+    assert sumo.drive_m == pytest.approx(path_metres(sc, graph.path), rel=DRIVE_TOLERANCE)
+    if NetMap(sc.lot()).scale == (1.0, 1.0):  # a lot in metres: the very same number
+        assert sumo.drive_m == pytest.approx(graph.drive_m, rel=DRIVE_TOLERANCE)
+
+
+@pytest.mark.parametrize("strategy", ["meek", "guarded"])
+def test_a_fast_ego_still_stops_where_the_graph_parks(strategy, scenario):
+    """At 11 m/s (about the fastest the SUMO backend takes at a 0.5 s step) the ego decides a
+    braking distance ahead and still parks in the stall the graph picks, the first one included."""
+    sc = scenario("default")
+    sc = dataclasses.replace(
+        sc,
+        episode=dataclasses.replace(sc.episode, speed_mps=11.0),
+        occupancy=dataclasses.replace(sc.occupancy, free_fraction=0.9),
+    )
+    graph = run_episode(sc, strategy, 0, "graph")
+    sumo = run_episode(sc, strategy, 0, "sumo", traffic=False)
+    assert sumo.error == "" and sumo.replans == 0
+    assert (sumo.path, sumo.parked_spot) == (graph.path, graph.parked_spot)
+    assert sumo.drive_m == pytest.approx(graph.drive_m, rel=DRIVE_TOLERANCE)
 
 
 @pytest.mark.parametrize("max_cycles", [13, 14])
