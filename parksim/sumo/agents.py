@@ -441,13 +441,15 @@ class RerouteAgent(SumoAgent):
     """
 
     def before_insert(self) -> None:
-        sim = self.api.simulation
+        sim, lanes = self.api.simulation, self.api.lane
         best = None
         for area in self.netmap.all_areas:
-            edge = self.netmap.lane_of_area(area).rsplit("_", 1)[0]
-            route = sim.findRoute(self.netmap.entrance_edge, edge)
-            if route.edges and (best is None or route.length < best[0] - 1e-9):
-                best = (route.length, area, tuple(route.edges))
+            lane = self.netmap.lane_of_area(area)
+            route = sim.findRoute(self.netmap.entrance_edge, lane.rsplit("_", 1)[0])
+            # the route's length runs to the end of the area's edge: to the area instead
+            length = route.length - lanes.getLength(lane) + self.netmap.area_position(area)
+            if route.edges and (best is None or length < best[0] - 1e-9):
+                best = (length, area, tuple(route.edges))
         if best is None:
             raise RuntimeError("no parking area can be reached from the entrance")
         _, self._first_area, self._first_route = best

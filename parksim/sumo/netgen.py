@@ -281,6 +281,11 @@ class NetMap:
         assert aisle is not None
         return f"{self.aisle_edge(self.lot.aisle(aisle).name, heading)}_0"
 
+    def area_position(self, area: str) -> float:
+        """Where on its lane a car stops in ``area`` (the stall's node)."""
+        lane = self.lane_of_area(area)
+        return self.position(self.spot(self.spot_of_area(area)).node, lane.rsplit("_", 1)[0])
+
     def position(self, nid: str, edge: str) -> float:
         """Distance of a graph node from the start of the SUMO edge that holds it."""
         for node, pos in self._edge_nodes[edge]:

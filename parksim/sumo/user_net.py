@@ -101,6 +101,10 @@ class UserNetMap:
     def lane_of_area(self, area: str) -> str:
         return self.source.places[self._spot_of_area[area]].lane
 
+    def area_position(self, area: str) -> float:
+        """Where the area begins on its lane."""
+        return self.source.places[self._spot_of_area[area]].pos
+
     @cached_property
     def all_areas(self) -> tuple[str, ...]:
         return tuple(self.source.places[s.id].area for s in self.lot.spots)
