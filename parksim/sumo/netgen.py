@@ -12,7 +12,8 @@ a road, and every stall a parking place beside the aisle, perpendicular to it, w
 has it. Lengths are the planner's: each edge measures exactly the graph's distance between the
 nodes it joins (``length``), and the net has no internal junction lanes (a car crosses a
 junction at its node, as the graph's path does), so a path driven in SUMO is as long as the same
-path on the graph, whatever the row gap. The drawing is the lot's own geometry; where
+path on the graph, whatever the row gap (but under 0.1 m, SUMO's shortest edge, which a lot in
+metres with a smaller row gap drives instead). The drawing is the lot's own geometry; where
 junctions of 6.4 m wide roads would overlap (row gaps under about 13 m), SUMO draws the roads
 between them shorter than they measure.
 
