@@ -22,6 +22,7 @@ CASES = [
     ("paper_ivc", 2),
     ("default", 0),
     ("default", 1),
+    ("morning_peak", 0),
 ]
 DRIVE_TOLERANCE = 0.02  # relative: SUMO's drive_m against the graph path's length
 
