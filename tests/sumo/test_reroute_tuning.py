@@ -27,10 +27,11 @@ def test_at_sumos_defaults_nothing_is_set(inline):
     }
 
 
-@pytest.mark.parametrize("seed", [0, 3])
+@pytest.mark.parametrize("seed", [0, 7])
 def test_a_changed_weight_changes_the_chosen_area(inline, seed: int):
     """Visible areas, scored by distance to (SUMO's default) or by distance from the area to
-    the end of the route (the exit): another free area wins."""
+    the end of the route (the exit): another free area wins (on seeds whose free areas are not
+    both nearest and nearest the exit)."""
     near = _run(inline, seed, visible=True)
     toward_exit = _run(inline, seed, visible=True, distanceto_weight=0.0, distancefrom_weight=1.0)
     assert near.outcome == toward_exit.outcome == "parked"
