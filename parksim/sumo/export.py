@@ -82,6 +82,7 @@ def sumocfg(name: str, additional: list[str], dt: float, seed: int, end: float) 
     <processing>
         <time-to-teleport value="-1"/>
         <collision.action value="warn"/>
+        <eager-insert value="true"/>
     </processing>
     <random_number>
         <seed value="{int(seed) % 2**31}"/>
