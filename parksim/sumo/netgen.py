@@ -171,11 +171,6 @@ class NetMap:
         sx, sy = self.scale
         return (point[0] * sx, -point[1] * sy)
 
-    def passed(self, prev: str, nid: str) -> tuple[str, ...]:
-        """Nodes passed between two arrivals without an edge of their own (see ``positional``:
-        the agents follow positions on this net)."""
-        return ()
-
     def area_for(self, spot_id: str, edge: str) -> str:
         """The spot's area beside ``edge`` (the one of its heading)."""
         return f"{spot_id}.{edge.rsplit('.', 1)[1]}"
@@ -255,10 +250,6 @@ class NetMap:
         if aisle is not None:
             return self.aisle_edge(lot.aisle(aisle).name, self.heading(prev, nid))
         return f"{nid}.{self.heading(prev, nid)}"
-
-    def arrival_edge(self, prev: str, nid: str) -> str:
-        """The SUMO edge that holds ``nid`` when arriving from ``prev``."""
-        return self.edge_of_move(prev, nid)
 
     def move_edges(self, prev: str, nid: str) -> list[str]:
         """SUMO edges to drive after the one holding ``prev`` to arrive at ``nid``: none when
