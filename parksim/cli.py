@@ -121,6 +121,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.solver is not None and args.solver not in SOLVERS:
         raise BadInput(f"--solver: expected one of {', '.join(SOLVERS)}, got {args.solver!r}")
     scenario = load_scenario(args.scenario)
+    if scenario.searchers is not None:  # a population: its own episode and outputs
+        from parksim.commands.crowd import run_population_once
+
+        return run_population_once(args, scenario)
+    if args.out is not None:
+        raise BadInput("--out: only for a scenario with [searchers] (a row per vehicle)")
     _check_run_strategy(args, scenario)
     if args.backend == "sumo":
         from parksim.experiments.plan import check_sumo_speed
@@ -202,7 +208,12 @@ def _add_core(sub: argparse._SubParsersAction) -> None:
         help="write one row per decision (CSV, or Parquet for .parquet with pyarrow)",
     )
     run.add_argument(
-        "--overwrite", action="store_true", help="--decisions: replace an existing file"
+        "--out",
+        metavar="NAME.csv",
+        help="with [searchers]: a row per vehicle (and NAME.timeline.csv, NAME.summary.csv)",
+    )
+    run.add_argument(
+        "--overwrite", action="store_true", help="--decisions, --out: replace an existing file"
     )
     from parksim.commands.sweep import add_sumo_output_flags
 

@@ -48,6 +48,16 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     if args.resume and args.overwrite:
         raise BadInput("--resume and --overwrite: choose one")
+    from parksim.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    if scenario.searchers is not None:  # a population: its mixes x occupancies x seeds
+        from parksim.commands.crowd import sweep_population
+
+        return sweep_population(args, scenario)
+    for flag in ("mix", "penetration", "baseline"):
+        if getattr(args, flag) is not None:
+            raise BadInput(f"--{flag}: only for a scenario with [searchers] (a population)")
     if args.retry_errors and not args.resume:
         raise BadInput("--retry-errors: only with --resume")
     check_sweep_args(args)
@@ -153,6 +163,7 @@ def add_sumo_output_flags(parser: argparse.ArgumentParser, where: str) -> None:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from parksim.commands.flags import add_mix_flags, add_output_flags
     from parksim.planners import SOLVERS
 
     sweep = sub.add_parser(
@@ -178,19 +189,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     sweep.add_argument("--solver", choices=SOLVERS, help="game solver (default: the scenario's)")
     sweep.add_argument("--batch", type=int, help="episodes per task (default: from the size)")
-    sweep.add_argument("--out", required=True, metavar="NAME.csv", help="per-episode CSV")
-    sweep.add_argument(
-        "--resume",
-        action="store_true",
-        help="keep the CSV's rows and run only the episodes it lacks",
-    )
+    add_output_flags(sweep, "per-episode CSV (with [searchers]: a row per vehicle)")
     sweep.add_argument(
         "--retry-errors",
         action="store_true",
         help="with --resume: drop the CSV's error rows and run those episodes again",
     )
-    sweep.add_argument("--overwrite", action="store_true", help="start the CSV again")
-    sweep.add_argument("--no-plot", action="store_true", help="skip the pictures")
+    add_mix_flags(sweep, rest_default=None)
     add_sumo_output_flags(sweep, "into NAME.sumo/ beside the CSV")
     sweep.set_defaults(func=cmd_sweep)
 

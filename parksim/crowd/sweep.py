@@ -1,11 +1,15 @@
-"""Populations swept over mixes, occupancies and seeds, on a process pool; resumable.
+"""Populations swept over mixes, occupancies and seeds, on a process pool or a Dask cluster;
+resumable.
 
 Every episode is a (mix, occupancy, seed): its vehicle rows go to ``OUT.csv`` (the episode
 record's columns after ``lot_occupancy``) and its lot time series to ``OUT.timeline.csv``, in
 that order, each as one write flushed to disk. An episode is done when its timeline is written:
 ``resume`` keeps the done episodes, drops the rows of any episode whose timeline is missing (a
 sweep killed between the two writes) and runs the rest. The files end sorted by episode and
-vehicle, so the same sweep gives the same bytes (timing columns aside) on any worker count.
+vehicle, so the same sweep gives the same bytes (timing columns aside) on any worker count and
+either executor. The sweep holds the CSV's lock (``.NAME.csv.lock``, as a single-ego sweep does)
+from before it reads the files until they are sorted: a second sweep on the same ``--out`` is
+refused at once.
 """
 
 from __future__ import annotations
@@ -40,6 +44,8 @@ class CrowdEpisode:
     backend: str
     solver: str | None
     informed_share: float = 0.0
+    background: str = "meek"
+    own_occupancy: bool = False  # keep the scenario's [occupancy] (``occupancy``: its fraction)
 
     @property
     def key(self) -> tuple[str, str, str]:
@@ -57,9 +63,15 @@ def run_one(ep: CrowdEpisode) -> tuple[tuple[str, str, str], list[dict], list[di
     from parksim.scenario import OccupancySpec, load_scenario
 
     scenario = load_scenario(ep.scenario_path)
-    scenario = replace(scenario, occupancy=OccupancySpec("random", free_fraction=1 - ep.occupancy))
+    if not ep.own_occupancy:
+        spec = OccupancySpec("random", free_fraction=1 - ep.occupancy)
+        scenario = replace(scenario, occupancy=spec)
     population = SearcherSettings(
-        ep.rate, ep.mix, duration_s=ep.duration_s, informed_share=ep.informed_share
+        ep.rate,
+        ep.mix,
+        duration_s=ep.duration_s,
+        informed_share=ep.informed_share,
+        background=ep.background,
     )
     result = run_population(scenario, population, ep.seed, ep.backend, ep.solver)
     rows = [{"lot_occupancy": ep.occupancy, **r.row()} for r in result.records]
@@ -121,6 +133,12 @@ def prepare(out: Path, resume: bool, overwrite: bool) -> set[tuple[str, str, str
     exists = [p for p in (out, tl) if p.exists()]
     if exists and not (resume or overwrite):
         raise InputError(f"{exists[0]} exists: pass --resume to go on with it, or --overwrite")
+    for path, columns in ((out, ROW_COLUMNS), (tl, TIMELINE_FILE_COLUMNS)):
+        if path.exists() and not _is_ours(path, columns):
+            raise InputError(
+                f"{path}: exists and is not a population sweep's file: refusing to replace it"
+                " (move it away, or choose another --out)"
+            )
     if overwrite or not exists:
         _rewrite(out, ROW_COLUMNS, [])
         _rewrite(tl, TIMELINE_FILE_COLUMNS, [])
@@ -133,6 +151,13 @@ def prepare(out: Path, resume: bool, overwrite: bool) -> set[tuple[str, str, str
     _rewrite(out, header, [r for r in rows if _key_of(r, header) in done])
     _rewrite(tl, theader, trows)
     return done
+
+
+def _is_ours(path: Path, columns: Sequence[str]) -> bool:
+    """Empty, or headed by a population file's columns (of this or another version)."""
+    with open(path, "rb") as f:
+        first = f.read(8192).split(b"\n", 1)[0]
+    return not first or first.startswith(",".join(columns[:3]).encode())
 
 
 def sort_files(out: Path) -> None:
@@ -163,27 +188,68 @@ def run_crowd_sweep(
     workers: int = 1,
     resume: bool = False,
     overwrite: bool = False,
+    scheduler: str | None = None,
 ) -> Iterator[tuple[int, int]]:
-    """Run the episodes not yet done; yields (done, total) as episodes finish."""
+    """Run the episodes not yet done, on ``workers`` local processes or on the Dask cluster
+    of ``scheduler``; yields (done, total) as episodes finish. Holds the CSV's lock."""
+    from parksim.experiments.store import acquire_lock
+
     out = Path(out)
-    done = prepare(out, resume, overwrite)
-    todo = [ep for ep in episodes if ep.key not in done]
-    total, finished = len(todo), 0
-    if workers <= 1:
-        results = (run_one(ep) for ep in todo)
-        for _, rows, timeline in results:
+    if not out.parent.is_dir():
+        raise InputError(f"--out {out}: the directory {out.parent} does not exist")
+    lock = acquire_lock(out)
+    try:
+        done = prepare(out, resume, overwrite)
+        todo = [ep for ep in episodes if ep.key not in done]
+        total = len(todo)
+        for finished, (_, rows, timeline) in enumerate(_results(todo, workers, scheduler), 1):
             _record(out, rows, timeline)
-            finished += 1
             yield finished, total
+        sort_files(out)
+    finally:
+        lock.release()
+
+
+def _results(
+    todo: Sequence[CrowdEpisode], workers: int, scheduler: str | None
+) -> Iterator[tuple[tuple[str, str, str], list[dict], list[dict]]]:
+    """Each episode's rows as it finishes, in whatever order: in this process, a pool, Dask."""
+    if not todo:
+        return
+    if scheduler:
+        yield from _on_dask(todo, scheduler)
+    elif workers <= 1:
+        yield from (run_one(ep) for ep in todo)
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
             futures = [pool.submit(run_one, ep) for ep in todo]
             for future in as_completed(futures):
-                _, rows, timeline = future.result()
-                _record(out, rows, timeline)
-                finished += 1
-                yield finished, total
-    sort_files(out)
+                yield future.result()
+
+
+def _on_dask(
+    todo: Sequence[CrowdEpisode], scheduler: str
+) -> Iterator[tuple[tuple[str, str, str], list[dict], list[dict]]]:
+    """Every episode a task on the cluster (workers need parksim importable)."""
+    from distributed import as_completed as dask_completed
+
+    from parksim.experiments.execute import SweepAborted, connect_dask
+
+    client = connect_dask(scheduler)
+    futures = []
+    try:
+        futures = [client.submit(run_one, ep, pure=False) for ep in todo]
+        for future in dask_completed(futures):
+            try:
+                yield future.result()
+            except Exception as err:  # an episode's own failure is an error row already
+                raise SweepAborted(f"the Dask cluster failed: {type(err).__name__}: {err}") from err
+    finally:
+        try:
+            client.cancel(futures)
+            client.close()
+        except Exception:  # noqa: BLE001 - the clean-up must not hide why we stopped
+            pass
 
 
 def _record(out: Path, rows: list[dict], timeline: list[dict]) -> None:

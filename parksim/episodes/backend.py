@@ -10,6 +10,8 @@ this layer never imports a backend that lives above it (SUMO).
 from __future__ import annotations
 
 import importlib
+import math
+from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -129,11 +131,24 @@ def drive(
 
     An exception of a ``catch`` type raised by an agent ends that agent's search as an error
     (the others go on); the world's own failures propagate to the backend. ``observe(now)`` is
-    called after the agents at every step (the timeline).
+    called after the agents at every step (the timeline). An agent with a ``wakes_at`` time
+    (a car of a population not yet arrived) is not called before ``now + 1e-9`` reaches it:
+    it would do nothing, and hundreds of such calls a step cost more than the simulation.
+    Agents are called in their order, whenever they wake.
     """
     now = world.now()
-    active = list(agents)
+    rank = {id(agent): i for i, agent in enumerate(agents)}
+    asleep = sorted(
+        (a for a in agents if _wakes_at(a) > now + 1e-9), key=lambda a: (_wakes_at(a), rank[id(a)])
+    )
+    sleeping = {id(a) for a in asleep}
+    active = [a for a in agents if id(a) not in sleeping]
+    waiting = deque(asleep)
     while True:
+        if waiting and now + 1e-9 >= _wakes_at(waiting[0]):
+            while waiting and now + 1e-9 >= _wakes_at(waiting[0]):
+                active.append(waiting.popleft())
+            active.sort(key=lambda a: rank[id(a)])
         still = []
         for agent in active:
             if agent.log.done:
@@ -147,9 +162,15 @@ def drive(
         active = still
         if observe is not None:
             observe(now)
-        if not active:
+        if not active and not waiting:
             return
         now = world.step()
+
+
+def _wakes_at(agent: Agent) -> float:
+    """When the agent first has something to do (-inf: from the start)."""
+    wakes = getattr(agent, "wakes_at", None)
+    return -math.inf if wakes is None else float(wakes)
 
 
 def backend(name: str) -> Backend:

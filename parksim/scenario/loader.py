@@ -14,8 +14,9 @@ from parksim.planners import PlannerSettings, strategy_names
 from parksim.safety import UnsafeInput, check_name, decode_text, load_toml
 from parksim.scenario.domain import check_traffic, resolve_layout, resolve_occupancy
 from parksim.scenario.model import Scenario, lot_for, sumo_lot_for
+from parksim.scenario.population import read_searchers
 from parksim.scenario.reroute import RerouteSettings
-from parksim.scenario.schema import SCHEMA, ScenarioError, fail, read_section
+from parksim.scenario.schema import OPTIONAL_SECTIONS, SCHEMA, ScenarioError, fail, read_section
 from parksim.scenario.seeds import parse_seeds
 from parksim.scenario.settings import EpisodeSettings, SweepSpec, TrafficSettings
 
@@ -38,6 +39,7 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
             " (the table is missing)"
         )
     skipped = {"", "layout" if network is not None else "network"}
+    skipped |= {name for name in OPTIONAL_SECTIONS if name not in data}
     for name in SCHEMA:
         if name not in skipped:
             read_section(source, data, name)  # unknown keys and types, before anything is built
@@ -109,6 +111,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
             backend=sweep_raw["backend"],
             workers=sweep_raw["workers"],
             information=sweep_raw["information"],
+            mixes=tuple(sweep_raw["mixes"]),
+            penetration=sweep_raw["penetration"],
+            rest=sweep_raw["rest"],
         ),
         digest=digest,
         description=top["description"],
@@ -116,6 +121,7 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<inline>", digest: st
         network=network,
         reroute=RerouteSettings(**read_section(source, data, "reroute")),
         information=InformationSettings(**read_section(source, data, "information")),
+        searchers=read_searchers(source, data, sweep_raw),
     )
 
 

@@ -15,6 +15,7 @@ from parksim.planners import SOLVERS, PlannerSettings
 from parksim.planners.base import PlanContext
 from parksim.scenario.reroute import RerouteSettings
 from parksim.scenario.schema import ScenarioError
+from parksim.scenario.searchers import SearcherSettings
 from parksim.scenario.settings import EpisodeSettings, OccupancySpec, SweepSpec, TrafficSettings
 
 
@@ -36,6 +37,7 @@ class Scenario:
     network: NetworkSpec | None = None  # a SUMO network instead of the layout's rectangle
     information: InformationSettings = InformationSettings()  # the searchers' view
     reroute: RerouteSettings = RerouteSettings()  # SUMO's own search (sumo-reroute)
+    searchers: SearcherSettings | None = None  # a population; None: the single ego
 
     def lot(self) -> Lot:
         if self.network is not None:

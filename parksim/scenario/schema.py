@@ -18,6 +18,7 @@ from parksim.knobs import Knob, check, knobs_of
 from parksim.lot import Layout
 from parksim.planners import PlannerSettings, strategy_names
 from parksim.scenario.reroute import RerouteSettings
+from parksim.scenario.searchers import SearcherSettings
 from parksim.scenario.settings import (
     EpisodeSettings,
     NetworkSettings,
@@ -54,7 +55,9 @@ SCHEMA: dict[str, dict[str, Knob]] = {
     "reroute": knobs_of(RerouteSettings),
     "sweep": knobs_of(SweepSpec),
     "information": knobs_of(InformationSettings),
+    "searchers": knobs_of(SearcherSettings),
 }
+OPTIONAL_SECTIONS = ("searchers",)  # read only when the file has them (required keys inside)
 
 
 class Shown(str):

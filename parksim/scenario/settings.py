@@ -199,6 +199,22 @@ class SweepSpec:
         " delayed:T, biased:B, range:K, aisle, joined by '+'); empty: the [information] section's.",
         field_default=(),
     )
+    mixes: tuple[str, ...] = knob(
+        "list[str]",
+        [],
+        "With [searchers]: strategy mixes to sweep, each 'a=0.2,b=0.8' (summing to 1); empty:"
+        " penetration, or else the [searchers] mix alone.",
+        field_default=(),
+    )
+    penetration: str = knob(
+        "str",
+        "",
+        "With [searchers]: one strategy's share swept, 'NAME=A..B:STEP' (e.g."
+        " 'guarded=0.1..1:0.3'), the rest of each mix split over rest.",
+    )
+    rest: str = knob(
+        "str", "meek", "With penetration: who the others are (a strategy or a mix 'a=0.5,b=0.5')."
+    )
 
 
 @dataclass(frozen=True)

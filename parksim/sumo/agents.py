@@ -68,7 +68,7 @@ class SumoAgent:
         self.on_decision = on_decision
         self.on_booked = on_booked  # called when a stop is booked
         self.on_decided: DecidedHook | None = None  # called with each planner decision
-        self.target: str | None = None  # the spot booked
+        self._target: str | None = None  # the spot booked (see ``target``)
         self.target_area: str | None = None
         # a population's searcher arrives at its time and leaves after its stay
         self.arrival_s = searcher.arrival_s
@@ -82,6 +82,24 @@ class SumoAgent:
         self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
         self.last_edge = self.netmap.entrance_edge
         self.log.co2_g = self.log.fuel_g = 0.0  # nothing emitted in the lot until it drives
+
+    @property
+    def target(self) -> str | None:
+        """The spot this vehicle has booked (the world keeps the list every car checks)."""
+        return self._target
+
+    @target.setter
+    def target(self, spot: str | None) -> None:
+        self._target = spot
+        self.world.book(self.vehicle, spot)
+
+    @property
+    def wakes_at(self) -> float:
+        """Not yet arrived: its arrival time (nothing to do before); else -inf."""
+        if self._act == self._pending:
+            assert self.arrival_s is not None
+            return self.world.origin + self.arrival_s
+        return -math.inf
 
     def act(self, now: float) -> None:
         searching = self._act == self.search

@@ -92,6 +92,7 @@ class SumoWorld:
         self._on_net: frozenset[str] | None = None  # the vehicles in the network, this step
         self._counter: int | None = None  # the lot's counter, this step
         self._spot_areas = [tuple(netmap.areas_of_spot(s.id)) for s in self.lot.spots]
+        self._booked: dict[str, str] = {}  # searching vehicle -> the spot it booked
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -106,7 +107,9 @@ class SumoWorld:
         self.traffic.before_step(self.now(), self.targets())
         self.api.simulationStep()
         self.traffic.after_step(self.searcher_ids)
-        self._on_net = self._counter = None  # read again, once, when first asked this step
+        self._on_net = None  # read again, once, when first asked this step
+        if self.traffic.parking_changed:  # only a car starting or ending a stop moves it
+            self._counter = None
         return self.api.simulation.getTime()
 
     def on_net(self, vehicle: str) -> bool:
@@ -134,7 +137,8 @@ class SumoWorld:
     def counter(self) -> int:
         """The lot's free-spot counter: the spots with a car in neither of their two areas
         (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
-        twin area does not count twice). Read once per step: every car reads the same."""
+        twin area does not count twice). Read again only after a step in which a car started
+        or ended a stop: every car reads the same."""
         if self._counter is None:
             count = self.api.parkingarea.getVehicleCount
             taken = 0
@@ -164,7 +168,15 @@ class SumoWorld:
 
     def targets(self, but: SumoAgent | None = None) -> frozenset[str]:
         """The spots the searching vehicles (but ``but``) have booked."""
-        return frozenset(a.target for a in self.agents if a is not but and a.target is not None)
+        mine = None if but is None else but.vehicle
+        return frozenset(spot for vehicle, spot in self._booked.items() if vehicle != mine)
+
+    def book(self, vehicle: str, spot: str | None) -> None:
+        """``vehicle`` booked ``spot`` (None: it holds no booking now)."""
+        if spot is None:
+            self._booked.pop(vehicle, None)
+        else:
+            self._booked[vehicle] = spot
 
     # --- searching vehicles ---------------------------------------------------------------
     def add_searcher(self, vehicle: str, speed: float) -> None:

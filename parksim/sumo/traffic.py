@@ -68,6 +68,8 @@ class Traffic:
     arrivals: int = 0
     turned_away: int = 0
     reclaims: int = 0
+    parking_changed: bool = True  # a car started or ended a stop in the last two steps
+    _ended_last_step: bool = True
     schedule: list[tuple[float, float]] = field(
         default_factory=list
     )  # (due time, stay) per arrival
@@ -153,7 +155,12 @@ class Traffic:
         """Follow parking starts and ends; a car that lands on a taken spot moves on. A
         searching vehicle (one of ``searchers``) keeps the spot it parks in."""
         sim = self.api.simulation
-        for vid in sim.getParkingEndingVehiclesIDList():
+        ending = sim.getParkingEndingVehiclesIDList()
+        starting = sim.getParkingStartingVehiclesIDList()
+        # a car whose stop ended leaves its area's count a step later: both steps may move it
+        self.parking_changed = bool(ending or starting or self._ended_last_step)
+        self._ended_last_step = bool(ending)
+        for vid in ending:
             self.parked_in.pop(vid, None)
             if vid in self.searcher_spots:  # a searcher leaves after its stay
                 self._drop_shadow(self.searcher_spots.pop(vid))
@@ -164,7 +171,7 @@ class Traffic:
             if self.claims.get(spot) == vid:
                 del self.claims[spot]
             self._drop_shadow(spot)
-        for vid in sim.getParkingStartingVehiclesIDList():
+        for vid in starting:
             if vid.startswith("s"):
                 continue
             self.unsettled.discard(vid)
