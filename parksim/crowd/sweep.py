@@ -239,7 +239,10 @@ def _on_dask(
     futures = []
     try:
         futures = [client.submit(run_one, ep, pure=False) for ep in todo]
-        for future in dask_completed(futures):
+        queue = dask_completed(loop=client.loop)  # this client's, not a default one
+        for future in futures:
+            queue.add(future)
+        for future in queue:
             try:
                 yield future.result()
             except Exception as err:  # an episode's own failure is an error row already
