@@ -108,6 +108,8 @@ class SumoAgent:
             self._emitted()  # (a search that ended otherwise may have no vehicle left to read)
         if self.log.done and self.phase in ("queued", "searching"):
             self.phase = "done"
+        if self.log.done and self.log.outcome != "parked" and self._target is not None:
+            self.target = None  # a search that ended without parking books nothing
 
     def _emitted(self) -> None:
         """Add what the vehicle emitted in the last step (SUMO reports mg/s of the step), from
@@ -428,12 +430,22 @@ class RerouteAgent(SumoAgent):
         veh.setRoute(vid, list(self._first_route))
         veh.setParkingAreaStop(vid, self._first_area, duration=self.park_duration)
         self.target_area = self._first_area
+        self.target = self.netmap.spot_of_area(self._first_area)
         self.enter()
         self.odometer = veh.getDistance(vid)
         self.knowledge = Knowledge.at_entrance(self.log.free_at_entry)
         self.log.cycles += 1  # the entrance
         self.decision_hook(self.knowledge)
         self.reroutes = 0
+
+    def _follow_target(self) -> None:
+        """Book the spot SUMO's rerouter heads for now, as a planner's car books its own, so
+        that no other searcher books it and no background car is sent there."""
+        stops = self.api.vehicle.getStops(self.vehicle, 1)
+        area = stops[0].stoppingPlaceID if stops else None
+        if area != self.target_area:
+            self.target_area = area
+            self.target = None if area is None else self.netmap.spot_of_area(area)
 
     def give_up(self, elapsed: float, waited: float) -> None:
         self.log.replans = self.reroutes
@@ -454,6 +466,7 @@ class RerouteAgent(SumoAgent):
             self.finish_parked()
             return
         self.reroutes = max(self.reroutes, int(veh.getParameter(vid, "parking.rerouteCount") or 0))
+        self._follow_target()
         if log.out_of_time(elapsed):
             log.replans = self.reroutes
             self.finish_timeout(elapsed)

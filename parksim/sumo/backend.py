@@ -104,9 +104,13 @@ class SumoWorld:
         return self.api.simulation.getTime()
 
     def step(self) -> float:
-        self.traffic.before_step(self.now(), self.targets())
+        booked = self.targets()
+        self.traffic.before_step(self.now(), booked)
         self.api.simulationStep()
-        self.traffic.after_step(self.searcher_ids)
+        self.traffic.after_step(self.searcher_ids, booked)
+        for vehicle in self.traffic.ended:  # a searcher that leaves holds its spot no more
+            if vehicle in self._booked and vehicle in self.searcher_ids:
+                del self._booked[vehicle]
         self._on_net = None  # read again, once, when first asked this step
         if self.traffic.parking_changed:  # only a car starting or ending a stop moves it
             self._counter = None

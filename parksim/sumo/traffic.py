@@ -80,6 +80,8 @@ class Traffic:
         self._choice = traffic_stream(self.seed, SPOTS)
         self._stay_of: dict[str, float] = {}  # background car -> its parking time
         self._errors = sumo_errors(self.api)
+        self._booked: Collection[str] = ()  # the searchers' booked spots, this step
+        self.ended: Collection[str] = ()  # the cars whose stop ended in the last step
         self._routes: dict[tuple[str, str], tuple[str, ...]] = {}
         self._route_ids: dict[tuple[str, ...], str] = {}
         self._count = 0
@@ -151,11 +153,14 @@ class Traffic:
             self._arrive(self._next_arrival, targets)
             self._schedule_next(self._next_arrival)
 
-    def after_step(self, searchers: Collection[str]) -> None:
-        """Follow parking starts and ends; a car that lands on a taken spot moves on. A
-        searching vehicle (one of ``searchers``) keeps the spot it parks in."""
+    def after_step(self, searchers: Collection[str], targets: Collection[str] = ()) -> None:
+        """Follow parking starts and ends; a car that lands on a taken spot moves on, never to
+        a searching vehicle's booked ``targets``. A searching vehicle (one of ``searchers``)
+        keeps the spot it parks in."""
         sim = self.api.simulation
+        self._booked = targets
         ending = sim.getParkingEndingVehiclesIDList()
+        self.ended = ending
         starting = sim.getParkingStartingVehiclesIDList()
         # a car whose stop ended leaves its area's count a step later: both steps may move it
         self.parking_changed = bool(ending or starting or self._ended_last_step)
@@ -279,12 +284,12 @@ class Traffic:
         self.holding[vid] = spot
 
     def _reclaim(self, vid: str, exclude: Collection[str]) -> None:
-        """``vid`` lost its spot: head for another one, or leave."""
+        """``vid`` lost its spot: head for another one (not one a searcher booked), or leave."""
         self.reclaims += 1
         old = self.holding.pop(vid, None)
         if old is not None and self.claims.get(old) == vid:
             del self.claims[old]
-        spot = self._pick(exclude)
+        spot = self._pick({*exclude, *self._booked})
         veh = self.api.vehicle
         try:
             edge = veh.getRoadID(vid)
