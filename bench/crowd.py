@@ -9,6 +9,10 @@ time: libsumo runs in it) is the fairer figure on a machine shared with other wo
 ``results/bench/crowd.csv``.
 
     python bench/crowd.py [--seeds 0,1] [--rate 600] [--duration 3600] [--backend sumo]
+                          [--profile crowd.prof]
+
+``--profile`` runs the episodes under cProfile, writes the stats and prints the functions that
+took the most time (the timings then include the profiler's overhead).
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ import pandas as pd  # noqa: E402
 
 from parksim.crowd import SearcherSettings  # noqa: E402
 from parksim.episodes.backend import backend  # noqa: E402
-from parksim.episodes.engine import population_searchers  # noqa: E402
+from parksim.episodes.engine import informed_traffic, population_searchers  # noqa: E402
 from parksim.scenario import OccupancySpec, load_scenario  # noqa: E402
 
 TARGET_S = 60.0
@@ -41,7 +45,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--occupancy", type=float, default=None)
     parser.add_argument("--backend", default="sumo")
     parser.add_argument("--out", default=str(ROOT / "results" / "bench" / "crowd.csv"))
+    parser.add_argument("--profile", metavar="FILE", help="cProfile stats of the episodes")
     args = parser.parse_args(argv)
+    profiler = None
+    if args.profile:
+        import cProfile
+
+        profiler = cProfile.Profile()
     scenario = load_scenario(args.scenario)
     if args.occupancy is not None:
         free = 1.0 - args.occupancy
@@ -51,7 +61,14 @@ def main(argv: list[str] | None = None) -> int:
     for seed in (int(s) for s in args.seeds.split(",")):
         start, cpu = time.perf_counter(), time.process_time()
         cars = population_searchers(population, scenario, seed)
-        ran = backend(args.backend).run(scenario, cars, seed, "exact", population=True)
+        # as run_population runs it: the background arrivals that search are among ``cars``,
+        # so the scenario's traffic keeps only its informed share
+        traffic = informed_traffic(scenario, population)
+        if profiler is not None:
+            profiler.enable()
+        ran = backend(args.backend).run(traffic, cars, seed, "exact", population=True)
+        if profiler is not None:
+            profiler.disable()
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu
         records = ran.logs
         planner_s = sum(sum(log.times) for log in records) / 1000.0
@@ -77,6 +94,11 @@ def main(argv: list[str] | None = None) -> int:
             }
         )
         print(pd.DataFrame(rows[-1:]).to_string(index=False), flush=True)
+    if profiler is not None:
+        import pstats
+
+        profiler.dump_stats(args.profile)
+        pstats.Stats(args.profile).sort_stats("tottime").print_stats(12)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     pd.DataFrame(rows).to_csv(args.out, index=False)
     print(f"wrote {args.out}")

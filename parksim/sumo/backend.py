@@ -93,6 +93,7 @@ class SumoWorld:
         self._counter: int | None = None  # the lot's counter, this step
         self._spot_areas = [tuple(netmap.areas_of_spot(s.id)) for s in self.lot.spots]
         self._booked: dict[str, str] = {}  # searching vehicle -> the spot it booked
+        self._all_booked: frozenset[str] | None = None  # their spots, until one changes
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -110,7 +111,7 @@ class SumoWorld:
         self.traffic.after_step(self.searcher_ids, booked)
         for vehicle in self.traffic.ended:  # a searcher that leaves holds its spot no more
             if vehicle in self._booked and vehicle in self.searcher_ids:
-                del self._booked[vehicle]
+                self.book(vehicle, None)
         self._on_net = None  # read again, once, when first asked this step
         if self.traffic.parking_changed:  # only a car starting or ending a stop moves it
             self._counter = None
@@ -172,8 +173,12 @@ class SumoWorld:
 
     def targets(self, but: SumoAgent | None = None) -> frozenset[str]:
         """The spots the searching vehicles (but ``but``) have booked."""
-        mine = None if but is None else but.vehicle
-        return frozenset(spot for vehicle, spot in self._booked.items() if vehicle != mine)
+        if self._all_booked is None:
+            self._all_booked = frozenset(self._booked.values())
+        mine = None if but is None else self._booked.get(but.vehicle)
+        if mine is None or list(self._booked.values()).count(mine) > 1:
+            return self._all_booked
+        return self._all_booked - {mine}
 
     def book(self, vehicle: str, spot: str | None) -> None:
         """``vehicle`` booked ``spot`` (None: it holds no booking now)."""
@@ -181,6 +186,7 @@ class SumoWorld:
             self._booked.pop(vehicle, None)
         else:
             self._booked[vehicle] = spot
+        self._all_booked = None
 
     # --- searching vehicles ---------------------------------------------------------------
     def add_searcher(self, vehicle: str, speed: float) -> None:

@@ -9,13 +9,12 @@ cars, so no two of them head for one spot; when a spot is taken under a car's no
 there first) the car re-claims another one, or leaves when none is left, instead of waiting in
 the aisle. ``arrivals_per_hour = 0`` freezes the lot: the pre-filled cars never leave.
 
-Every random draw comes from the episode's seed, in three independent streams
-``default_rng([seed, TRAFFIC_STREAM, k])``: the arrival clock (``k = ARRIVALS``), the parking
-times (``STAYS``: one per pre-filled car, then one per arrival, drawn as it arrives, turned away
-or not, and kept by the car if it has to re-claim) and the spot choices (``SPOTS``). Nothing the
-searcher does (the spot it takes, a car re-claiming) draws from the first two, so the arrival
-schedule and each arrival's parking time are the same for every strategy run with the same
-seed; only the spot choices follow the lot as it is.
+Every random draw comes from the episode's seed (:class:`parksim.traffic_draws.TrafficDraws`,
+shared with the graph backend): the arrival clock, the parking times (kept by a car that has to
+re-claim) and the spot choices. Nothing the searcher does (the spot it takes, a car
+re-claiming) draws from the first two, so the arrival schedule and each arrival's parking time
+are the same for every strategy run with the same seed; only the spot choices follow the lot as
+it is.
 """
 
 from __future__ import annotations
@@ -25,15 +24,11 @@ from collections.abc import Collection
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
-from parksim.arrivals import is_frozen, next_arrival
 from parksim.scenario import TrafficSettings
-from parksim.streams import ARRIVALS, SPOTS, STAYS, traffic_stream
 from parksim.sumo.netgen import NetMap
 from parksim.sumo.user_net import UserNetMap
+from parksim.traffic_draws import FROZEN_STAY_S, TrafficDraws
 
-FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
 BG_TYPE = "bg"
 SHADOW_TYPE = "shadow"
 
@@ -75,9 +70,6 @@ class Traffic:
     )  # (due time, stay) per arrival
 
     def __post_init__(self) -> None:
-        self._clock = traffic_stream(self.seed, ARRIVALS)
-        self._stays = traffic_stream(self.seed, STAYS)
-        self._choice = traffic_stream(self.seed, SPOTS)
         self._stay_of: dict[str, float] = {}  # background car -> its parking time
         self._errors = sumo_errors(self.api)
         self._booked: Collection[str] = ()  # the searchers' booked spots, this step
@@ -89,18 +81,13 @@ class Traffic:
         lot = self.netmap.lot
         self._spot_ids = [s.id for s in lot.spots]
         self._all_areas = {s: self.netmap.areas_of_spot(s) for s in self._spot_ids}
-        if self.settings.spot_choice == "door":
-            walk = np.array(
-                [math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids]
-            )
-            self._weights = np.exp(-walk / max(self.settings.door_scale_m, 1e-9))
-        else:
-            self._weights = np.ones(len(self._spot_ids))
+        walk = [math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids]
+        self.draws = TrafficDraws(self.settings, self.seed, walk)
 
     # --- set-up -----------------------------------------------------------------------
     @property
     def frozen(self) -> bool:
-        return is_frozen(self.settings.arrivals_per_hour)
+        return self.draws.frozen
 
     def define_types(self, speed: float) -> None:
         vt = self.api.vehicletype
@@ -112,24 +99,11 @@ class Traffic:
             vt.setLength(SHADOW_TYPE, 1.0)
             vt.setMinGap(SHADOW_TYPE, 0.0)
 
-    def stay(self) -> float:
-        s = self.settings
-        if self.frozen:
-            return FROZEN_STAY_S
-        if s.stay_distribution == "fixed":
-            return s.stay_mean_s
-        if s.stay_distribution == "lognormal":
-            mu = math.log(max(s.stay_mean_s, 1e-9)) - s.stay_sigma**2 / 2
-            return float(self._stays.lognormal(mu, s.stay_sigma))
-        return float(self._stays.exponential(s.stay_mean_s))
-
     def prefill(self, taken_spots: list[str]) -> None:
         """Park a car in each taken spot (inserted directly in its stall)."""
         for spot in taken_spots:
             area = self._all_areas[spot][0]
-            remaining = self.stay()
-            if not self.frozen and self.settings.stay_distribution != "exponential":
-                remaining *= float(self._stays.uniform())  # part of a stay is already over
+            remaining = self.draws.remaining_stay()
             vid = self._new_id("p")
             edge = self._edge_of(area)
             self.api.vehicle.add(
@@ -138,8 +112,8 @@ class Traffic:
                 typeID=BG_TYPE,
                 departPos="stop",
             )
-            self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
-            self._stay_of[vid] = max(remaining, 1.0)
+            self.api.vehicle.setParkingAreaStop(vid, area, duration=remaining)
+            self._stay_of[vid] = remaining
             self.claims[spot] = vid
             self.holding[vid] = spot
             self.unsettled.add(vid)
@@ -221,7 +195,7 @@ class Traffic:
         return f"{prefix}{self._count}"
 
     def _schedule_next(self, after: float) -> None:
-        self._next_arrival = next_arrival(self.settings.arrivals_per_hour, after, self._clock)
+        self._next_arrival = self.draws.next_arrival(after)
 
     def _edge_of(self, area: str) -> str:
         return self.netmap.lane_of_area(area).rsplit("_", 1)[0]
@@ -250,12 +224,8 @@ class Traffic:
         ]
 
     def _pick(self, exclude: Collection[str]) -> str | None:
-        free = self._candidates(exclude)
-        if not free:
-            return None
-        w = self._weights[free]
-        i = free[int(self._choice.choice(len(free), p=w / w.sum()))]
-        return self._spot_ids[i]
+        i = self.draws.choose(self._candidates(exclude))
+        return None if i is None else self._spot_ids[i]
 
     def _nearest_area(self, origin: str, spot: str) -> tuple[str, tuple[str, ...]]:
         """The spot's area reached by the shorter route from ``origin``, with that route."""
@@ -268,7 +238,7 @@ class Traffic:
 
     def _arrive(self, due: float, exclude: Collection[str]) -> None:
         self.arrivals += 1
-        stay = self.stay()  # drawn for every arrival, so the k-th arrival's stay is fixed
+        stay = self.draws.stay()  # drawn for every arrival: the k-th arrival's stay is fixed
         self.schedule.append((due, stay))
         spot = self._pick(exclude)
         if spot is None:
