@@ -311,6 +311,8 @@ NUMERIC_KNOBS = [
     if spec.kind in ("int", "float")
 ]
 BASE = {"layout": {"rows": 2, "columns": 5}, "occupancy": {"mode": "random", "free_count": 2}}
+# a section whose keys are required: what it needs beside the key under test
+REQUIRED = {"searchers": {"arrivals_per_hour": 60.0, "mix": {"meek": 1.0}}}
 HUGE_INT = "9" * 5000  # more digits than Python converts: written into the TOML as text
 
 
@@ -328,7 +330,9 @@ def _over_bounds(spec) -> list[str]:
 
 def _toml_with(section: str, key: str, literal: str, base: dict) -> str:
     data = json.loads(json.dumps(base))
-    (data if section == "" else data.setdefault(section, {}))[key] = "@@literal@@"
+    (data if section == "" else data.setdefault(section, dict(REQUIRED.get(section, {}))))[key] = (
+        "@@literal@@"
+    )
     return to_toml(data).replace('"@@literal@@"', literal)
 
 
@@ -387,7 +391,10 @@ def test_every_number_within_its_bounds_gives_finite_costs(tmp_path, chosen, dat
         value = _within(spec, data.draw)
         if section == "occupancy":  # free_fraction: random mode without a count
             scenario["occupancy"] = {"mode": "random"}
-        (scenario if section == "" else scenario.setdefault(section, {}))[key] = value
+        own = scenario if section == "" else scenario.setdefault(section, {})
+        for required, default in REQUIRED.get(section, {}).items():
+            own.setdefault(required, default)
+        own[key] = value
     sc = load_scenario(write(tmp_path, to_toml(scenario)))
     record = run_graph_episode(sc, "guarded", seed)
     assert record.outcome in ("parked", "no_spot", "timeout") and not record.error, record.error

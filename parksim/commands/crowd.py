@@ -160,14 +160,19 @@ def run_population_sweep(plan: PopulationPlan, args: argparse.Namespace, baselin
     if args.resume and args.overwrite:
         raise BadInput("--resume and --overwrite: choose one")
     check_out_name(args.out)
+    from parksim.crowd.plots import plot_path
+
+    for side in (summary_path(args.out), plot_path(args.out)):
+        if side.exists() and not (args.resume or args.overwrite):
+            raise BadInput(f"{side}: already exists; add --resume or --overwrite to replace it")
     episodes = plan.episodes()
     where = (
         f"the Dask cluster at {plan.scheduler}" if plan.scheduler else f"{plan.workers} worker(s)"
     )
+    n_occupancies = 1 if plan.occupancies is None else len(plan.occupancies)
     print(
-        f"{len(plan.mixes)} mixes x {len(episodes) // max(1, len(plan.mixes) * len(plan.seeds))}"
-        f" occupancies x {len(plan.seeds)} seeds = {len(episodes)} episodes on the"
-        f" {plan.backend} backend, {where}",
+        f"{len(plan.mixes)} mixes x {n_occupancies} occupancies x {len(plan.seeds)} seeds ="
+        f" {len(episodes)} episodes on the {plan.backend} backend, {where}",
         file=sys.stderr,
     )
     try:

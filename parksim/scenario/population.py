@@ -6,7 +6,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from parksim.errors import InputError
-from parksim.scenario.schema import ScenarioError, fail, read_section
+from parksim.scenario.schema import ScenarioError, read_section
 from parksim.scenario.searchers import Mix, SearcherSettings, normal_mix, parse_mix, penetration
 
 
@@ -24,14 +24,6 @@ def read_searchers(
                 )
         return None
     raw = read_section(source, data, "searchers")
-    if raw["arrivals_per_hour"] <= 0:
-        raise fail(
-            source,
-            "searchers",
-            "arrivals_per_hour",
-            "a number > 0 (leave [searchers] out for the single-ego episode)",
-            raw["arrivals_per_hour"],
-        )
     try:
         mix = normal_mix(raw["mix"], "searchers.mix")
         sweep_mixes(sweep)

@@ -21,6 +21,7 @@ from parksim.planners import strategy_names
 from parksim.scenario.settings import DAY_S, MAX_ARRIVALS_PER_HOUR
 
 MIX_TOLERANCE = 1e-6  # shares must sum to 1 within this
+MIN_ARRIVALS_PER_HOUR = 0.001  # a population brings cars (none: leave [searchers] out)
 BACKGROUND_HEURISTICS = ("meek",)  # how background drivers that are not informed search
 Mix = tuple[tuple[str, float], ...]
 _RANGE = re.compile(r"^\s*([\w-]+)\s*=\s*([0-9.]+)\s*\.\.\s*([0-9.]+)\s*:\s*([0-9.]+)\s*$")
@@ -108,7 +109,7 @@ class SearcherSettings:
         None,
         "Poisson rate of searching cars entering the lot (after the warm-up); the section"
         " absent: the single-ego episode.",
-        minimum=0,
+        minimum=MIN_ARRIVALS_PER_HOUR,
         maximum=MAX_ARRIVALS_PER_HOUR,
         required=True,
     )
