@@ -320,7 +320,9 @@ def _over_bounds(spec) -> list[str]:
     """TOML literals certainly outside the knob's declared bounds (or of the wrong kind)."""
     values = ["nan", "inf", "-inf", "1e308", "-1e308", HUGE_INT, "-" + HUGE_INT]
     if spec.minimum is not None:
-        values += [repr(spec.minimum - 1), "-1e-320" if spec.minimum == 0 else "1e-320"]
+        values.append(repr(spec.minimum - 1))
+        if spec.minimum >= 0:  # just below the bound (a negative bound has no such number)
+            values.append("-1e-320" if spec.minimum == 0 else "1e-320")
     if spec.maximum is not None:
         values += [repr(spec.maximum * 2 + 1), repr(int(spec.maximum) * 10**6)]
     if spec.kind == "int":
