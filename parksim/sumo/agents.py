@@ -75,7 +75,7 @@ class SumoAgent:
         self.on_decision = on_decision
         self.on_booked = on_booked  # called when a stop is booked
         self.on_decided: DecidedHook | None = None  # called with each planner decision
-        self.target: str | None = None  # the spot booked
+        self._target: str | None = None  # the spot booked (see ``target``)
         self.target_area: str | None = None
         # a population's searcher arrives at its time and leaves after its stay
         self.arrival_s = searcher.arrival_s
@@ -93,6 +93,24 @@ class SumoAgent:
         self.expected_at = math.inf  # the odometer at the node it heads for (positional nets)
         self.log.co2_g = self.log.fuel_g = 0.0  # nothing emitted in the lot until it drives
 
+    @property
+    def target(self) -> str | None:
+        """The spot this vehicle has booked (the world keeps the list every car checks)."""
+        return self._target
+
+    @target.setter
+    def target(self, spot: str | None) -> None:
+        self._target = spot
+        self.world.book(self.vehicle, spot)
+
+    @property
+    def wakes_at(self) -> float:
+        """Not yet arrived: its arrival time (nothing to do before); else -inf."""
+        if self._act == self._pending:
+            assert self.arrival_s is not None
+            return self.world.origin + self.arrival_s
+        return -math.inf
+
     def act(self, now: float) -> None:
         searching = self._act == self.search
         self._act(now)
@@ -100,6 +118,8 @@ class SumoAgent:
             self._emitted()  # (a search that ended otherwise may have no vehicle left to read)
         if self.log.done and self.phase in ("queued", "searching"):
             self.phase = "done"
+        if self.log.done and self.log.outcome != "parked" and self._target is not None:
+            self.target = None  # a search that ended without parking books nothing
 
     def _emitted(self) -> None:
         """Add what the vehicle emitted in the last step (SUMO reports mg/s of the step), from
@@ -460,6 +480,7 @@ class RerouteAgent(SumoAgent):
         veh.setRoute(vid, list(self._first_route))
         veh.setParkingAreaStop(vid, self._first_area, duration=self.park_duration)
         self.target_area = self._first_area
+        self.target = self.netmap.spot_of_area(self._first_area)
         self.enter()
         self.odometer = veh.getDistance(vid)
         self.knowledge = Knowledge.at_entrance(self.log.free_at_entry)
@@ -493,6 +514,15 @@ class RerouteAgent(SumoAgent):
             self._passed_on_edge += 1
         return reached
 
+    def _follow_target(self) -> None:
+        """Book the spot SUMO's rerouter heads for now, as a planner's car books its own, so
+        that no other searcher books it and no background car is sent there."""
+        stops = self.api.vehicle.getStops(self.vehicle, 1)
+        area = stops[0].stoppingPlaceID if stops else None
+        if area != self.target_area:
+            self.target_area = area
+            self.target = None if area is None else self.netmap.spot_of_area(area)
+
     def give_up(self, elapsed: float, waited: float) -> None:
         self.log.replans = self.reroutes
         self.log.finish("no_spot", elapsed + waited, self.odometer - self.odo0)
@@ -512,6 +542,7 @@ class RerouteAgent(SumoAgent):
             self.finish_parked()
             return
         self.reroutes = max(self.reroutes, int(veh.getParameter(vid, "parking.rerouteCount") or 0))
+        self._follow_target()
         if log.out_of_time(elapsed):
             log.replans = self.reroutes
             self.finish_timeout(elapsed)

@@ -94,6 +94,8 @@ class SumoWorld:
         self._on_net: frozenset[str] | None = None  # the vehicles in the network, this step
         self._counter: int | None = None  # the lot's counter, this step
         self._spot_areas = [tuple(netmap.areas_of_spot(s.id)) for s in self.lot.spots]
+        self._booked: dict[str, str] = {}  # searching vehicle -> the spot it booked
+        self._all_booked: frozenset[str] | None = None  # their spots, until one changes
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -105,10 +107,16 @@ class SumoWorld:
         return self.api.simulation.getTime()
 
     def step(self) -> float:
-        self.traffic.before_step(self.now(), self.targets())
+        booked = self.targets()
+        self.traffic.before_step(self.now(), booked)
         self.api.simulationStep()
-        self.traffic.after_step(self.searcher_ids)
-        self._on_net = self._counter = None  # read again, once, when first asked this step
+        self.traffic.after_step(self.searcher_ids, booked)
+        for vehicle in self.traffic.ended:  # a searcher that leaves holds its spot no more
+            if vehicle in self._booked and vehicle in self.searcher_ids:
+                self.book(vehicle, None)
+        self._on_net = None  # read again, once, when first asked this step
+        if self.traffic.parking_changed:  # only a car starting or ending a stop moves it
+            self._counter = None
         return self.api.simulation.getTime()
 
     def on_net(self, vehicle: str) -> bool:
@@ -136,7 +144,8 @@ class SumoWorld:
     def counter(self) -> int:
         """The lot's free-spot counter: the spots with a car in neither of their two areas
         (SUMO's parking occupancy counted per stall, so a sumo-reroute shadow in a held spot's
-        twin area does not count twice). Read once per step: every car reads the same."""
+        twin area does not count twice). Read again only after a step in which a car started
+        or ended a stop: every car reads the same."""
         if self._counter is None:
             count = self.api.parkingarea.getVehicleCount
             taken = 0
@@ -166,7 +175,20 @@ class SumoWorld:
 
     def targets(self, but: SumoAgent | None = None) -> frozenset[str]:
         """The spots the searching vehicles (but ``but``) have booked."""
-        return frozenset(a.target for a in self.agents if a is not but and a.target is not None)
+        if self._all_booked is None:
+            self._all_booked = frozenset(self._booked.values())
+        mine = None if but is None else self._booked.get(but.vehicle)
+        if mine is None or list(self._booked.values()).count(mine) > 1:
+            return self._all_booked
+        return self._all_booked - {mine}
+
+    def book(self, vehicle: str, spot: str | None) -> None:
+        """``vehicle`` booked ``spot`` (None: it holds no booking now)."""
+        if spot is None:
+            self._booked.pop(vehicle, None)
+        else:
+            self._booked[vehicle] = spot
+        self._all_booked = None
 
     # --- searching vehicles ---------------------------------------------------------------
     def add_searcher(self, vehicle: str, speed: float) -> None:

@@ -9,13 +9,12 @@ cars, so no two of them head for one spot; when a spot is taken under a car's no
 there first) the car re-claims another one, or leaves when none is left, instead of waiting in
 the aisle. ``arrivals_per_hour = 0`` freezes the lot: the pre-filled cars never leave.
 
-Every random draw comes from the episode's seed, in three independent streams
-``default_rng([seed, TRAFFIC_STREAM, k])``: the arrival clock (``k = ARRIVALS``), the parking
-times (``STAYS``: one per pre-filled car, then one per arrival, drawn as it arrives, turned away
-or not, and kept by the car if it has to re-claim) and the spot choices (``SPOTS``). Nothing the
-searcher does (the spot it takes, a car re-claiming) draws from the first two, so the arrival
-schedule and each arrival's parking time are the same for every strategy run with the same
-seed; only the spot choices follow the lot as it is.
+Every random draw comes from the episode's seed (:class:`parksim.traffic_draws.TrafficDraws`,
+shared with the graph backend): the arrival clock, the parking times (kept by a car that has to
+re-claim) and the spot choices. Nothing the searcher does (the spot it takes, a car
+re-claiming) draws from the first two, so the arrival schedule and each arrival's parking time
+are the same for every strategy run with the same seed; only the spot choices follow the lot as
+it is.
 """
 
 from __future__ import annotations
@@ -25,15 +24,11 @@ from collections.abc import Collection
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
-from parksim.arrivals import is_frozen, next_arrival
 from parksim.scenario import TrafficSettings
-from parksim.streams import ARRIVALS, SPOTS, STAYS, traffic_stream
 from parksim.sumo.netgen import NetMap
 from parksim.sumo.user_net import UserNetMap
+from parksim.traffic_draws import FROZEN_STAY_S, TrafficDraws
 
-FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
 BG_TYPE = "bg"
 SHADOW_TYPE = "shadow"
 
@@ -68,16 +63,17 @@ class Traffic:
     arrivals: int = 0
     turned_away: int = 0
     reclaims: int = 0
+    parking_changed: bool = True  # a car started or ended a stop in the last two steps
+    _ended_last_step: bool = True
     schedule: list[tuple[float, float]] = field(
         default_factory=list
     )  # (due time, stay) per arrival
 
     def __post_init__(self) -> None:
-        self._clock = traffic_stream(self.seed, ARRIVALS)
-        self._stays = traffic_stream(self.seed, STAYS)
-        self._choice = traffic_stream(self.seed, SPOTS)
         self._stay_of: dict[str, float] = {}  # background car -> its parking time
         self._errors = sumo_errors(self.api)
+        self._booked: Collection[str] = ()  # the searchers' booked spots, this step
+        self.ended: Collection[str] = ()  # the cars whose stop ended in the last step
         self._routes: dict[tuple[str, str], tuple[str, ...]] = {}
         self._route_ids: dict[tuple[str, ...], str] = {}
         self._count = 0
@@ -85,18 +81,13 @@ class Traffic:
         lot = self.netmap.lot
         self._spot_ids = [s.id for s in lot.spots]
         self._all_areas = {s: self.netmap.areas_of_spot(s) for s in self._spot_ids}
-        if self.settings.spot_choice == "door":
-            walk = np.array(
-                [math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids]
-            )
-            self._weights = np.exp(-walk / max(self.settings.door_scale_m, 1e-9))
-        else:
-            self._weights = np.ones(len(self._spot_ids))
+        walk = [math.dist(self.netmap.spot_xy(s), self.door_xy) for s in self._spot_ids]
+        self.draws = TrafficDraws(self.settings, self.seed, walk)
 
     # --- set-up -----------------------------------------------------------------------
     @property
     def frozen(self) -> bool:
-        return is_frozen(self.settings.arrivals_per_hour)
+        return self.draws.frozen
 
     def define_types(self, speed: float) -> None:
         vt = self.api.vehicletype
@@ -109,24 +100,11 @@ class Traffic:
             vt.setMinGap(SHADOW_TYPE, 0.0)
             vt.setColor(SHADOW_TYPE, (0, 0, 0, 0))  # a stand-in for a count: never drawn
 
-    def stay(self) -> float:
-        s = self.settings
-        if self.frozen:
-            return FROZEN_STAY_S
-        if s.stay_distribution == "fixed":
-            return s.stay_mean_s
-        if s.stay_distribution == "lognormal":
-            mu = math.log(max(s.stay_mean_s, 1e-9)) - s.stay_sigma**2 / 2
-            return float(self._stays.lognormal(mu, s.stay_sigma))
-        return float(self._stays.exponential(s.stay_mean_s))
-
     def prefill(self, taken_spots: list[str]) -> None:
         """Park a car in each taken spot (inserted directly in its stall)."""
         for spot in taken_spots:
             area = self._all_areas[spot][0]
-            remaining = self.stay()
-            if not self.frozen and self.settings.stay_distribution != "exponential":
-                remaining *= float(self._stays.uniform())  # part of a stay is already over
+            remaining = self.draws.remaining_stay()
             vid = self._new_id("p")
             edge = self._edge_of(area)
             self.api.vehicle.add(
@@ -135,8 +113,8 @@ class Traffic:
                 typeID=BG_TYPE,
                 departPos="stop",
             )
-            self.api.vehicle.setParkingAreaStop(vid, area, duration=max(remaining, 1.0))
-            self._stay_of[vid] = max(remaining, 1.0)
+            self.api.vehicle.setParkingAreaStop(vid, area, duration=remaining)
+            self._stay_of[vid] = remaining
             self.claims[spot] = vid
             self.holding[vid] = spot
             self.unsettled.add(vid)
@@ -150,11 +128,19 @@ class Traffic:
             self._arrive(self._next_arrival, targets)
             self._schedule_next(self._next_arrival)
 
-    def after_step(self, searchers: Collection[str]) -> None:
-        """Follow parking starts and ends; a car that lands on a taken spot moves on. A
-        searching vehicle (one of ``searchers``) keeps the spot it parks in."""
+    def after_step(self, searchers: Collection[str], targets: Collection[str] = ()) -> None:
+        """Follow parking starts and ends; a car that lands on a taken spot moves on, never to
+        a searching vehicle's booked ``targets``. A searching vehicle (one of ``searchers``)
+        keeps the spot it parks in."""
         sim = self.api.simulation
-        for vid in sim.getParkingEndingVehiclesIDList():
+        self._booked = targets
+        ending = sim.getParkingEndingVehiclesIDList()
+        self.ended = ending
+        starting = sim.getParkingStartingVehiclesIDList()
+        # a car whose stop ended leaves its area's count a step later: both steps may move it
+        self.parking_changed = bool(ending or starting or self._ended_last_step)
+        self._ended_last_step = bool(ending)
+        for vid in ending:
             self.parked_in.pop(vid, None)
             if vid in self.searcher_spots:  # a searcher leaves after its stay
                 self._drop_shadow(self.searcher_spots.pop(vid))
@@ -165,7 +151,7 @@ class Traffic:
             if self.claims.get(spot) == vid:
                 del self.claims[spot]
             self._drop_shadow(spot)
-        for vid in sim.getParkingStartingVehiclesIDList():
+        for vid in starting:
             if vid.startswith("s"):
                 continue
             self.unsettled.discard(vid)
@@ -210,7 +196,7 @@ class Traffic:
         return f"{prefix}{self._count}"
 
     def _schedule_next(self, after: float) -> None:
-        self._next_arrival = next_arrival(self.settings.arrivals_per_hour, after, self._clock)
+        self._next_arrival = self.draws.next_arrival(after)
 
     def _edge_of(self, area: str) -> str:
         return self.netmap.lane_of_area(area).rsplit("_", 1)[0]
@@ -239,12 +225,8 @@ class Traffic:
         ]
 
     def _pick(self, exclude: Collection[str]) -> str | None:
-        free = self._candidates(exclude)
-        if not free:
-            return None
-        w = self._weights[free]
-        i = free[int(self._choice.choice(len(free), p=w / w.sum()))]
-        return self._spot_ids[i]
+        i = self.draws.choose(self._candidates(exclude))
+        return None if i is None else self._spot_ids[i]
 
     def _nearest_area(self, origin: str, spot: str) -> tuple[str, tuple[str, ...]]:
         """The spot's area reached by the shorter route from ``origin``, with that route (an
@@ -263,7 +245,7 @@ class Traffic:
 
     def _arrive(self, due: float, exclude: Collection[str]) -> None:
         self.arrivals += 1
-        stay = self.stay()  # drawn for every arrival, so the k-th arrival's stay is fixed
+        stay = self.draws.stay()  # drawn for every arrival: the k-th arrival's stay is fixed
         self.schedule.append((due, stay))
         spot = self._pick(exclude)
         if spot is None:
@@ -279,12 +261,12 @@ class Traffic:
         self.holding[vid] = spot
 
     def _reclaim(self, vid: str, exclude: Collection[str]) -> None:
-        """``vid`` lost its spot: head for another one, or leave."""
+        """``vid`` lost its spot: head for another one (not one a searcher booked), or leave."""
         self.reclaims += 1
         old = self.holding.pop(vid, None)
         if old is not None and self.claims.get(old) == vid:
             del self.claims[old]
-        spot = self._pick(exclude)
+        spot = self._pick({*exclude, *self._booked})
         veh = self.api.vehicle
         try:
             edge = veh.getRoadID(vid)
