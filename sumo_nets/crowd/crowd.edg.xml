@@ -1,351 +1,39 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <edges>
-    <edge id="entrance" from="outside" to="gate" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c27.w" from="gate" to="r6c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="exit" from="r6c27" to="gate" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="leave" from="gate" to="outside" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c2.e" from="r1b1" to="r1b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c2.w" from="r1b2" to="r1b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c3.e" from="r1b2" to="r1b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c3.w" from="r1b3" to="r1b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c4.e" from="r1b3" to="r1b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c4.w" from="r1b4" to="r1b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c5.e" from="r1b4" to="r1b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c5.w" from="r1b5" to="r1b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c6.e" from="r1b5" to="r1b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c6.w" from="r1b6" to="r1b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c7.e" from="r1b6" to="r1b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c7.w" from="r1b7" to="r1b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c8.e" from="r1b7" to="r1b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c8.w" from="r1b8" to="r1b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c9.e" from="r1b8" to="r1b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c9.w" from="r1b9" to="r1b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c10.e" from="r1b9" to="r1b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c10.w" from="r1b10" to="r1b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c11.e" from="r1b10" to="r1b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c11.w" from="r1b11" to="r1b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c12.e" from="r1b11" to="r1b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c12.w" from="r1b12" to="r1b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c13.e" from="r1b12" to="r1b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c13.w" from="r1b13" to="r1b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c14.e" from="r1b13" to="r1b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c14.w" from="r1b14" to="r1b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c15.e" from="r1b14" to="r1b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c15.w" from="r1b15" to="r1b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c16.e" from="r1b15" to="r1b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c16.w" from="r1b16" to="r1b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c17.e" from="r1b16" to="r1b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c17.w" from="r1b17" to="r1b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c18.e" from="r1b17" to="r1b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c18.w" from="r1b18" to="r1b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c19.e" from="r1b18" to="r1b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c19.w" from="r1b19" to="r1b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c20.e" from="r1b19" to="r1b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c20.w" from="r1b20" to="r1b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c21.e" from="r1b20" to="r1b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c21.w" from="r1b21" to="r1b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c22.e" from="r1b21" to="r1b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c22.w" from="r1b22" to="r1b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c23.e" from="r1b22" to="r1b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c23.w" from="r1b23" to="r1b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c24.e" from="r1b23" to="r1b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c24.w" from="r1b24" to="r1b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c25.e" from="r1b24" to="r1b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c25.w" from="r1b25" to="r1b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c26.e" from="r1b25" to="r1b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c26.w" from="r1b26" to="r1b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c1.w" from="r1b1" to="r1c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c1-r1c2" from="r1c1" to="r1b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c27.e" from="r1b26" to="r1c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c27-r1c26" from="r1c27" to="r1b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c1.n" from="r2c1" to="r1c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r1c27.n" from="r2c27" to="r1c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c2.e" from="r2b1" to="r2b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c2.w" from="r2b2" to="r2b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c3.e" from="r2b2" to="r2b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c3.w" from="r2b3" to="r2b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c4.e" from="r2b3" to="r2b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c4.w" from="r2b4" to="r2b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c5.e" from="r2b4" to="r2b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c5.w" from="r2b5" to="r2b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c6.e" from="r2b5" to="r2b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c6.w" from="r2b6" to="r2b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c7.e" from="r2b6" to="r2b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c7.w" from="r2b7" to="r2b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c8.e" from="r2b7" to="r2b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c8.w" from="r2b8" to="r2b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c9.e" from="r2b8" to="r2b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c9.w" from="r2b9" to="r2b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c10.e" from="r2b9" to="r2b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c10.w" from="r2b10" to="r2b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c11.e" from="r2b10" to="r2b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c11.w" from="r2b11" to="r2b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c12.e" from="r2b11" to="r2b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c12.w" from="r2b12" to="r2b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c13.e" from="r2b12" to="r2b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c13.w" from="r2b13" to="r2b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c14.e" from="r2b13" to="r2b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c14.w" from="r2b14" to="r2b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c15.e" from="r2b14" to="r2b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c15.w" from="r2b15" to="r2b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c16.e" from="r2b15" to="r2b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c16.w" from="r2b16" to="r2b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c17.e" from="r2b16" to="r2b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c17.w" from="r2b17" to="r2b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c18.e" from="r2b17" to="r2b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c18.w" from="r2b18" to="r2b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c19.e" from="r2b18" to="r2b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c19.w" from="r2b19" to="r2b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c20.e" from="r2b19" to="r2b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c20.w" from="r2b20" to="r2b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c21.e" from="r2b20" to="r2b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c21.w" from="r2b21" to="r2b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c22.e" from="r2b21" to="r2b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c22.w" from="r2b22" to="r2b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c23.e" from="r2b22" to="r2b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c23.w" from="r2b23" to="r2b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c24.e" from="r2b23" to="r2b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c24.w" from="r2b24" to="r2b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c25.e" from="r2b24" to="r2b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c25.w" from="r2b25" to="r2b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c26.e" from="r2b25" to="r2b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c26.w" from="r2b26" to="r2b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1.w" from="r2b1" to="r2c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1-r2c2" from="r2c1" to="r2b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c27.e" from="r2b26" to="r2c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c27-r2c26" from="r2c27" to="r2b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1.s" from="r1c1" to="r2c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c1.n" from="r3c1" to="r2c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c27.s" from="r1c27" to="r2c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r2c27.n" from="r3c27" to="r2c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c2.e" from="r3b1" to="r3b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c2.w" from="r3b2" to="r3b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c3.e" from="r3b2" to="r3b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c3.w" from="r3b3" to="r3b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c4.e" from="r3b3" to="r3b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c4.w" from="r3b4" to="r3b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c5.e" from="r3b4" to="r3b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c5.w" from="r3b5" to="r3b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c6.e" from="r3b5" to="r3b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c6.w" from="r3b6" to="r3b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c7.e" from="r3b6" to="r3b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c7.w" from="r3b7" to="r3b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c8.e" from="r3b7" to="r3b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c8.w" from="r3b8" to="r3b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c9.e" from="r3b8" to="r3b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c9.w" from="r3b9" to="r3b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c10.e" from="r3b9" to="r3b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c10.w" from="r3b10" to="r3b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c11.e" from="r3b10" to="r3b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c11.w" from="r3b11" to="r3b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c12.e" from="r3b11" to="r3b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c12.w" from="r3b12" to="r3b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c13.e" from="r3b12" to="r3b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c13.w" from="r3b13" to="r3b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c14.e" from="r3b13" to="r3b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c14.w" from="r3b14" to="r3b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c15.e" from="r3b14" to="r3b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c15.w" from="r3b15" to="r3b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c16.e" from="r3b15" to="r3b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c16.w" from="r3b16" to="r3b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c17.e" from="r3b16" to="r3b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c17.w" from="r3b17" to="r3b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c18.e" from="r3b17" to="r3b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c18.w" from="r3b18" to="r3b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c19.e" from="r3b18" to="r3b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c19.w" from="r3b19" to="r3b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c20.e" from="r3b19" to="r3b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c20.w" from="r3b20" to="r3b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c21.e" from="r3b20" to="r3b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c21.w" from="r3b21" to="r3b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c22.e" from="r3b21" to="r3b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c22.w" from="r3b22" to="r3b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c23.e" from="r3b22" to="r3b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c23.w" from="r3b23" to="r3b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c24.e" from="r3b23" to="r3b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c24.w" from="r3b24" to="r3b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c25.e" from="r3b24" to="r3b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c25.w" from="r3b25" to="r3b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c26.e" from="r3b25" to="r3b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c26.w" from="r3b26" to="r3b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1.w" from="r3b1" to="r3c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1-r3c2" from="r3c1" to="r3b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c27.e" from="r3b26" to="r3c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c27-r3c26" from="r3c27" to="r3b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1.s" from="r2c1" to="r3c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c1.n" from="r4c1" to="r3c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c27.s" from="r2c27" to="r3c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r3c27.n" from="r4c27" to="r3c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c2.e" from="r4b1" to="r4b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c2.w" from="r4b2" to="r4b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c3.e" from="r4b2" to="r4b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c3.w" from="r4b3" to="r4b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c4.e" from="r4b3" to="r4b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c4.w" from="r4b4" to="r4b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c5.e" from="r4b4" to="r4b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c5.w" from="r4b5" to="r4b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c6.e" from="r4b5" to="r4b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c6.w" from="r4b6" to="r4b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c7.e" from="r4b6" to="r4b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c7.w" from="r4b7" to="r4b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c8.e" from="r4b7" to="r4b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c8.w" from="r4b8" to="r4b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c9.e" from="r4b8" to="r4b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c9.w" from="r4b9" to="r4b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c10.e" from="r4b9" to="r4b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c10.w" from="r4b10" to="r4b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c11.e" from="r4b10" to="r4b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c11.w" from="r4b11" to="r4b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c12.e" from="r4b11" to="r4b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c12.w" from="r4b12" to="r4b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c13.e" from="r4b12" to="r4b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c13.w" from="r4b13" to="r4b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c14.e" from="r4b13" to="r4b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c14.w" from="r4b14" to="r4b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c15.e" from="r4b14" to="r4b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c15.w" from="r4b15" to="r4b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c16.e" from="r4b15" to="r4b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c16.w" from="r4b16" to="r4b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c17.e" from="r4b16" to="r4b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c17.w" from="r4b17" to="r4b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c18.e" from="r4b17" to="r4b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c18.w" from="r4b18" to="r4b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c19.e" from="r4b18" to="r4b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c19.w" from="r4b19" to="r4b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c20.e" from="r4b19" to="r4b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c20.w" from="r4b20" to="r4b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c21.e" from="r4b20" to="r4b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c21.w" from="r4b21" to="r4b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c22.e" from="r4b21" to="r4b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c22.w" from="r4b22" to="r4b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c23.e" from="r4b22" to="r4b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c23.w" from="r4b23" to="r4b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c24.e" from="r4b23" to="r4b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c24.w" from="r4b24" to="r4b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c25.e" from="r4b24" to="r4b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c25.w" from="r4b25" to="r4b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c26.e" from="r4b25" to="r4b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c26.w" from="r4b26" to="r4b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c1.w" from="r4b1" to="r4c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c1-r4c2" from="r4c1" to="r4b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c27.e" from="r4b26" to="r4c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c27-r4c26" from="r4c27" to="r4b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c1.s" from="r3c1" to="r4c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c1.n" from="r5c1" to="r4c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c27.s" from="r3c27" to="r4c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r4c27.n" from="r5c27" to="r4c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c2.e" from="r5b1" to="r5b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c2.w" from="r5b2" to="r5b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c3.e" from="r5b2" to="r5b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c3.w" from="r5b3" to="r5b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c4.e" from="r5b3" to="r5b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c4.w" from="r5b4" to="r5b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c5.e" from="r5b4" to="r5b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c5.w" from="r5b5" to="r5b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c6.e" from="r5b5" to="r5b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c6.w" from="r5b6" to="r5b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c7.e" from="r5b6" to="r5b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c7.w" from="r5b7" to="r5b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c8.e" from="r5b7" to="r5b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c8.w" from="r5b8" to="r5b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c9.e" from="r5b8" to="r5b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c9.w" from="r5b9" to="r5b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c10.e" from="r5b9" to="r5b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c10.w" from="r5b10" to="r5b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c11.e" from="r5b10" to="r5b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c11.w" from="r5b11" to="r5b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c12.e" from="r5b11" to="r5b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c12.w" from="r5b12" to="r5b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c13.e" from="r5b12" to="r5b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c13.w" from="r5b13" to="r5b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c14.e" from="r5b13" to="r5b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c14.w" from="r5b14" to="r5b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c15.e" from="r5b14" to="r5b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c15.w" from="r5b15" to="r5b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c16.e" from="r5b15" to="r5b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c16.w" from="r5b16" to="r5b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c17.e" from="r5b16" to="r5b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c17.w" from="r5b17" to="r5b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c18.e" from="r5b17" to="r5b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c18.w" from="r5b18" to="r5b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c19.e" from="r5b18" to="r5b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c19.w" from="r5b19" to="r5b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c20.e" from="r5b19" to="r5b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c20.w" from="r5b20" to="r5b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c21.e" from="r5b20" to="r5b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c21.w" from="r5b21" to="r5b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c22.e" from="r5b21" to="r5b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c22.w" from="r5b22" to="r5b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c23.e" from="r5b22" to="r5b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c23.w" from="r5b23" to="r5b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c24.e" from="r5b23" to="r5b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c24.w" from="r5b24" to="r5b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c25.e" from="r5b24" to="r5b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c25.w" from="r5b25" to="r5b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c26.e" from="r5b25" to="r5b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c26.w" from="r5b26" to="r5b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c1.w" from="r5b1" to="r5c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c1-r5c2" from="r5c1" to="r5b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c27.e" from="r5b26" to="r5c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c27-r5c26" from="r5c27" to="r5b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c1.s" from="r4c1" to="r5c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c1.n" from="r6c1" to="r5c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c27.s" from="r4c27" to="r5c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r5c27.n" from="r6c27" to="r5c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c2.e" from="r6b1" to="r6b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c2.w" from="r6b2" to="r6b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c3.e" from="r6b2" to="r6b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c3.w" from="r6b3" to="r6b2" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c4.e" from="r6b3" to="r6b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c4.w" from="r6b4" to="r6b3" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c5.e" from="r6b4" to="r6b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c5.w" from="r6b5" to="r6b4" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c6.e" from="r6b5" to="r6b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c6.w" from="r6b6" to="r6b5" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c7.e" from="r6b6" to="r6b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c7.w" from="r6b7" to="r6b6" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c8.e" from="r6b7" to="r6b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c8.w" from="r6b8" to="r6b7" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c9.e" from="r6b8" to="r6b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c9.w" from="r6b9" to="r6b8" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c10.e" from="r6b9" to="r6b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c10.w" from="r6b10" to="r6b9" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c11.e" from="r6b10" to="r6b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c11.w" from="r6b11" to="r6b10" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c12.e" from="r6b11" to="r6b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c12.w" from="r6b12" to="r6b11" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c13.e" from="r6b12" to="r6b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c13.w" from="r6b13" to="r6b12" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c14.e" from="r6b13" to="r6b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c14.w" from="r6b14" to="r6b13" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c15.e" from="r6b14" to="r6b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c15.w" from="r6b15" to="r6b14" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c16.e" from="r6b15" to="r6b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c16.w" from="r6b16" to="r6b15" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c17.e" from="r6b16" to="r6b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c17.w" from="r6b17" to="r6b16" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c18.e" from="r6b17" to="r6b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c18.w" from="r6b18" to="r6b17" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c19.e" from="r6b18" to="r6b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c19.w" from="r6b19" to="r6b18" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c20.e" from="r6b19" to="r6b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c20.w" from="r6b20" to="r6b19" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c21.e" from="r6b20" to="r6b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c21.w" from="r6b21" to="r6b20" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c22.e" from="r6b21" to="r6b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c22.w" from="r6b22" to="r6b21" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c23.e" from="r6b22" to="r6b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c23.w" from="r6b23" to="r6b22" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c24.e" from="r6b23" to="r6b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c24.w" from="r6b24" to="r6b23" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c25.e" from="r6b24" to="r6b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c25.w" from="r6b25" to="r6b24" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c26.e" from="r6b25" to="r6b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c26.w" from="r6b26" to="r6b25" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c1.w" from="r6b1" to="r6c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c1-r6c2" from="r6c1" to="r6b1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c27.e" from="r6b26" to="r6c27" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c27-r6c26" from="r6c27" to="r6b26" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c1.s" from="r5c1" to="r6c1" numLanes="1" speed="13.89" width="3.2"/>
-    <edge id="r6c27.s" from="r5c27" to="r6c27" numLanes="1" speed="13.89" width="3.2"/>
+    <edge id="entrance" from="outside" to="gate" numLanes="1" speed="13.89" width="3.2" length="20.0000"/>
+    <edge id="r6c27.w" from="gate" to="r6c27" numLanes="1" speed="13.89" width="3.2" length="2.5000"/>
+    <edge id="exit" from="r6c27" to="gate" numLanes="1" speed="13.89" width="3.2" length="2.5000"/>
+    <edge id="leave" from="gate" to="outside" numLanes="1" speed="13.89" width="3.2" length="20.0000"/>
+    <edge id="r1.e" from="r1c1" to="r1c27" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r1.w" from="r1c27" to="r1c1" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r2.e" from="r2c1" to="r2c27" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r2.w" from="r2c27" to="r2c1" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r3.e" from="r3c1" to="r3c27" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r3.w" from="r3c27" to="r3c1" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r4.e" from="r4c1" to="r4c27" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r4.w" from="r4c27" to="r4c1" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r5.e" from="r5c1" to="r5c27" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r5.w" from="r5c27" to="r5c1" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r6.e" from="r6c1" to="r6c27" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r6.w" from="r6c27" to="r6c1" numLanes="1" speed="13.89" width="3.2" length="65.0000"/>
+    <edge id="r2c1.s" from="r1c1" to="r2c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r2c27.s" from="r1c27" to="r2c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r1c1.n" from="r2c1" to="r1c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r3c1.s" from="r2c1" to="r3c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r1c27.n" from="r2c27" to="r1c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r3c27.s" from="r2c27" to="r3c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r2c1.n" from="r3c1" to="r2c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r4c1.s" from="r3c1" to="r4c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r2c27.n" from="r3c27" to="r2c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r4c27.s" from="r3c27" to="r4c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r3c1.n" from="r4c1" to="r3c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r5c1.s" from="r4c1" to="r5c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r3c27.n" from="r4c27" to="r3c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r5c27.s" from="r4c27" to="r5c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r4c1.n" from="r5c1" to="r4c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r6c1.s" from="r5c1" to="r6c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r4c27.n" from="r5c27" to="r4c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r6c27.s" from="r5c27" to="r6c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r5c1.n" from="r6c1" to="r5c1" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
+    <edge id="r5c27.n" from="r6c27" to="r5c27" numLanes="1" speed="13.89" width="3.2" length="16.0000"/>
 </edges>
