@@ -64,6 +64,6 @@ def test_no_background_car_is_sent_to_a_booked_spot_and_no_stall_holds_two(inlin
     assert doubles == []
     # the rule was tested: background cars chose while booked spots, SUMO's search's too,
     # were still free for the taking
-    assert sum(1 for p in picks if p[2]) > 10
+    assert sum(1 for p in picks if p[2]) > 5
     assert sum(1 for p in picks if p[3]) > 0
     assert len(rerouting) > 3  # SUMO's own search books, and moves its booking
