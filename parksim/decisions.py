@@ -13,6 +13,8 @@ import csv
 import importlib.util
 import json
 import math
+import os
+import tempfile
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
@@ -21,6 +23,7 @@ from parksim.errors import InputError
 from parksim.knowledge import Knowledge
 from parksim.planners import Decision
 
+SUFFIXES = (".csv", ".parquet")
 COLUMNS = (
     "seed",
     "vehicle",
@@ -77,14 +80,21 @@ def choice_of(decision: Decision) -> str:
 def check_path(path: str | Path, overwrite: bool = False) -> Path:
     """The log's path, refused before any episode runs if it cannot be written as asked."""
     out = Path(path)
+    if out.suffix not in SUFFIXES:
+        raise InputError(f"{out}: expected a decision log ending .csv or .parquet")
     if out.suffix == ".parquet" and importlib.util.find_spec("pyarrow") is None:
         raise InputError(f"{out}: writing Parquet needs pyarrow (pip install pyarrow); use .csv")
-    if out.exists() and not overwrite:
-        raise InputError(f"{out}: exists; remove it, choose another file or pass --overwrite")
-    if out.is_dir():
-        raise InputError(f"{out}: is a folder, expected a file")
-    if not out.parent.is_dir():
-        raise InputError(f"{out.parent}: no such folder for the decision log")
+    try:
+        if out.is_dir():
+            raise InputError(f"{out}: is a folder, expected a file")
+        if os.path.lexists(out) and not overwrite:  # a link too, even one to nowhere
+            raise InputError(f"{out}: exists; remove it, choose another file or pass --overwrite")
+        if not out.parent.is_dir():
+            raise InputError(f"{out.parent}: no such folder for the decision log")
+        with tempfile.NamedTemporaryFile(dir=out.parent, prefix=".parksim-probe-"):
+            pass
+    except OSError as err:
+        raise InputError(f"{out}: cannot write the decision log ({err.strerror or err})") from None
     return out
 
 
@@ -149,20 +159,33 @@ class DecisionLog:
 
     # --- the file ------------------------------------------------------------------------
     def write(self, path: str | Path) -> Path:
+        """Write the rows to a temporary file beside ``path``, then rename it into place: a
+        failed write leaves what was there, and a link at ``path`` is replaced, not followed."""
         out = Path(path)
         rows = [asdict(r) for r in self.rows]
-        if out.suffix == ".parquet":
-            import pyarrow as pa
-            import pyarrow.parquet as pq
+        fd, name = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".part")
+        staging = Path(name)
+        try:
+            if out.suffix == ".parquet":
+                import pyarrow as pa
+                import pyarrow.parquet as pq
 
-            types = {int: pa.int64(), float: pa.float64(), str: pa.string(), bool: pa.bool_()}
-            schema = pa.schema([(c, types[t]) for c, t in _COLUMN_TYPES.items()])
-            pq.write_table(pa.Table.from_pylist(rows, schema=schema), out)  # typed, even empty
-            return out
-        with out.open("w", newline="") as fh:
-            writer = csv.DictWriter(fh, fieldnames=COLUMNS)
-            writer.writeheader()
-            writer.writerows(rows)
+                os.close(fd)
+                types = {int: pa.int64(), float: pa.float64(), str: pa.string(), bool: pa.bool_()}
+                schema = pa.schema([(c, types[t]) for c, t in _COLUMN_TYPES.items()])
+                pq.write_table(pa.Table.from_pylist(rows, schema=schema), staging)  # typed
+            else:
+                with open(fd, "w", newline="") as fh:
+                    writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+                    writer.writeheader()
+                    writer.writerows(rows)
+            os.replace(staging, out)
+        except OSError as err:
+            raise InputError(
+                f"{out}: cannot write the decision log ({err.strerror or err})"
+            ) from None
+        finally:
+            staging.unlink(missing_ok=True)
         return out
 
 

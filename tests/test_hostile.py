@@ -463,3 +463,104 @@ def test_crowd_numbers_beyond_their_bounds_are_one_line(extra, capsys, tmp_path)
     code = main([*args, "--out", str(out)])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and not out.exists()
+
+
+# --- found by a second attack pass: SUMO options in disguise, decision logs, links ---------
+@pytest.mark.parametrize(
+    "text", ["--net x.net.xml", "-vn x.net.xml", "-C /tmp/c.xml", "--save-config c.xml",
+             "--configuration other.cfg", "-W", "--routes r.xml"],
+)  # fmt: skip
+def test_options_parksim_sets_are_refused_however_sumo_spells_them(text):
+    from parksim.sumo.outputs import SumoOutputError, parse_sumo_args
+
+    with pytest.raises(SumoOutputError, match="set by parksim"):
+        parse_sumo_args(text)
+
+
+@pytest.mark.parametrize(
+    "text", ["--tripinfo /tmp/t.xml", "--summary-output ../s.xml", "-l /tmp/log.txt",
+             "--error-log=sub/e.txt", "--save-state.files a.xml,b.xml", "--summary-output"],
+)  # fmt: skip
+def test_an_option_that_writes_a_file_takes_only_a_plain_name(text):
+    from parksim.sumo.outputs import SumoOutputError, parse_sumo_args
+
+    with pytest.raises(SumoOutputError, match="writes a file: expected a plain file name"):
+        parse_sumo_args(text)
+
+
+def test_files_sumo_args_write_go_into_the_output_folder(tmp_path):
+    from parksim.sumo.outputs import sumo_outputs
+
+    outputs = sumo_outputs(tmp_path / "o", (), "--verbose true --summary sum.xml -l run.log")
+    assert outputs.files("ep") == [tmp_path / "o" / "ep.sum.xml", tmp_path / "o" / "ep.run.log"]
+    args = outputs.args("ep")
+    assert args[:2] == ["--output-prefix", f"{tmp_path / 'o' / 'ep'}."]
+
+
+@pytest.mark.sumo
+def test_run_writes_a_sumo_args_output_only_into_its_folder(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    run = ["run", PAPER_IVA, "--backend", "sumo", "--strategy", "meek", "--sumo-output-dir", "o"]
+    message = bad_input(capsys, [*run, "--sumo-args", f"--tripinfo {tmp_path / 'away.xml'}"])
+    assert "--tripinfo-output writes a file" in message
+    message = bad_input(capsys, [*run, "--sumo-output", "tripinfo", "--sumo-args", "--tripinfo t"])
+    assert "--tripinfo-output is what --sumo-output writes" in message
+    assert main([*run, "--sumo-args", "--summary-output sum.xml"]) == 0
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["o", "paper_iva_meek_seed0.sum.xml"]
+    (tmp_path / "o").rename(tmp_path / "f")
+    (tmp_path / "o").write_text("mine\n")
+    message = bad_input(capsys, [*run, "--sumo-output", "stops"])
+    assert message == "o: is a file, expected a folder for SUMO's outputs"
+    assert (tmp_path / "o").read_text() == "mine\n"
+
+
+@pytest.mark.parametrize("name", ["s.toml", "d.json", "d", "d.CSV"])
+def test_a_decision_log_must_be_csv_or_parquet_even_with_overwrite(tmp_path, capsys, name):
+    scenario = scenario_file(tmp_path, LOT)
+    target = tmp_path / name
+    if name != "s.toml":
+        target.write_text("mine\n")
+    before = target.read_text()
+    message = bad_input(capsys, ["run", str(scenario), "--decisions", str(target), "--overwrite"])
+    assert message == f"{target}: expected a decision log ending .csv or .parquet"
+    assert target.read_text() == before
+
+
+def test_a_decision_log_at_a_link_replaces_the_link_never_its_target(tmp_path, capsys):
+    scenario = scenario_file(tmp_path, LOT)
+    log, elsewhere = tmp_path / "d.csv", tmp_path / "elsewhere" / "victim.csv"
+    elsewhere.parent.mkdir()
+    log.symlink_to(elsewhere)  # a link to nowhere: following it would create the target
+    message = bad_input(capsys, ["run", str(scenario), "--decisions", str(log)])
+    assert message.startswith(f"{log}: exists")
+    assert main(["run", str(scenario), "--decisions", str(log), "--overwrite"]) == 0
+    assert not log.is_symlink() and log.read_text().startswith("seed,vehicle")
+    assert not elsewhere.exists()
+
+
+def test_a_decision_log_that_cannot_be_written_is_refused_before_running(tmp_path, capsys):
+    scenario = scenario_file(tmp_path, LOT)
+    long_name = tmp_path / ("x" * 300 + ".csv")
+    assert "cannot write the decision log" in bad_input(
+        capsys, ["run", str(scenario), "--decisions", str(long_name)]
+    )
+
+
+def test_export_into_a_link_to_nowhere_is_one_line(tmp_path, capsys):
+    link = tmp_path / "replay"
+    link.symlink_to(tmp_path / "nowhere")
+    message = bad_input(capsys, ["export", PAPER_IVA, "--out", str(link)])
+    assert message == f"{link}: exists and is not an empty folder; choose another --out"
+    assert not (tmp_path / "nowhere").exists()
+
+
+def test_bayes_with_range_sensing_on_a_long_aisle_plans_without_recursing_too_deep(tmp_path):
+    from parksim.api import run
+
+    path = scenario_file(
+        tmp_path,
+        "[layout]\nrows = 1\ncolumns = 340\n[occupancy]\nfree_count = 3\n"
+        "[information]\nsensing = 'range'\nrange_nodes = 1\n",
+    )
+    record = run(str(path), strategy="bayes")
+    assert record.outcome == "parked" and record.approximate

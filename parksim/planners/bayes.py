@@ -42,8 +42,9 @@ holds one vector of ``N + 1`` floats per aisle node state, so memory grows the s
 it bayes falls back to the ``expected`` values (the average reply of one look-ahead per
 direction) and flags the decision ``approximate``, as secure does when it samples. Range
 sensing multiplies the work by the windows, ``(c + 1)^K`` (:func:`range_work`, at most
-:data:`MAX_RANGE_WORK` = 300,000: ``range:3`` on the default lot); beyond it bayes plans as with
-adjacent sensing (a valid policy that ignores what it sees ahead) and flags ``approximate``.
+:data:`MAX_RANGE_WORK` = 300,000: ``range:3`` on the default lot), and its recursion by the
+spot nodes of the aisles (at most :data:`MAX_RANGE_NODES` = 250); beyond either bayes plans as
+with adjacent sensing (a valid policy that ignores what it sees ahead) and flags ``approximate``.
 
 Without a counter (``off``) bayes is exact with ``bayes_risk = 0`` only: see :class:`BayesPlanner`.
 """
@@ -67,6 +68,9 @@ from parksim.routes import INF, reach
 
 MAX_WORK = 60_000  # 2^R x R x L node steps: above this the exact table is not built
 MAX_RANGE_WORK = 300_000  # the same times range sensing's windows (see range_work)
+# the range table recurses along every aisle still to drive: a few frames per node, so its
+# depth, not only its work, is bounded (Python's default recursion limit is 1,000)
+MAX_RANGE_NODES = 250
 
 
 @lru_cache(maxsize=4)
@@ -329,7 +333,9 @@ class BayesPlanner:
         if info.sensing == "aisle":
             return sight_tables(lot, costs), False
         if info.sensing == "range":
-            if range_work(lot, knowledge, info.range_nodes) <= MAX_RANGE_WORK:
+            nodes = sum(len(lot.aisle_nodes(a)) for a in lot.searched_aisles)
+            work = range_work(lot, knowledge, info.range_nodes)
+            if work <= MAX_RANGE_WORK and nodes <= MAX_RANGE_NODES:
                 return range_tables(lot, costs, info.range_nodes), False
             return tables(lot, costs), True
         return tables(lot, costs), False

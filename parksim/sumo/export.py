@@ -11,6 +11,7 @@ more, so a stall taken a moment earlier than in the original makes the rerouter 
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
@@ -106,7 +107,7 @@ def export_episode(
     from parksim.sumo.backend import network_of
 
     folder = Path(out)
-    if copy_net and folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
+    if copy_net and os.path.lexists(folder) and (not folder.is_dir() or any(folder.iterdir())):
         raise ExportError(f"{folder}: exists and is not an empty folder; choose another --out")
     name = strategy or scenario.strategy
     emission = emission_class or scenario.episode.emission_class

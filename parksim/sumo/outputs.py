@@ -3,18 +3,25 @@
 ``--sumo-output tripinfo,stops,fcd,emissions`` asks SUMO to write its XML outputs; each episode
 names its files with SUMO's ``--output-prefix``: ``<folder>/<scenario>_<strategy>_<occupancy>_
 <seed>.tripinfo.xml``. ``--sumo-args "..."`` passes further options to SUMO, except those parksim
-sets itself (the net, the additional files, the step, the seed, ...), which are refused.
+sets itself (the net, the additional files, the step, the seed, ...), which are refused. Options
+are resolved as SUMO resolves them (synonyms such as ``--net``, bundled short flags such as
+``-vC``), from the installed SUMO's own option list; an option that writes a file takes a plain
+file name, written into the output folder under the episode's prefix, never a path elsewhere.
 """
 
 from __future__ import annotations
 
+import re
 import shlex
 import subprocess
+import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 from parksim.errors import InputError
+from parksim.safety import NAME_PATTERN
 
 # kind -> the SUMO options that write it (file names relative to the episode's prefix)
 OUTPUT_OPTIONS: dict[str, tuple[str, ...]] = {
@@ -39,7 +46,7 @@ OUTPUT_OPTIONS: dict[str, tuple[str, ...]] = {
 }
 OUTPUT_KINDS: tuple[str, ...] = tuple(OUTPUT_OPTIONS)
 
-# options parksim sets for every episode (long names; short aliases below)
+# options parksim sets for every episode (SUMO's long names; synonyms resolve to them)
 CONTROLLED = frozenset(
     {
         "net-file",
@@ -60,16 +67,15 @@ CONTROLLED = frozenset(
         "load-state",
         "save-configuration",
         "save-template",
+        "save-schema",
+        "no-step-log",
+        "no-warnings",
+        "duration-log.disable",
+        "collision.action",
+        "delay",
+        "ignore-junction-blocker",
     }
 )
-SHORT = {
-    "-n": "net-file",
-    "-a": "additional-files",
-    "-r": "route-files",
-    "-c": "configuration-file",
-    "-b": "begin",
-    "-e": "end",
-}
 
 
 class SumoOutputError(InputError):
@@ -90,12 +96,95 @@ def parse_kinds(text: str | Sequence[str], where: str = "--sumo-output") -> tupl
     return tuple(dict.fromkeys(items))
 
 
-def _option_name(token: str) -> str | None:
-    if token in SHORT:
-        return SHORT[token]
-    if token.startswith("--"):
-        return token[2:].split("=", 1)[0]
-    return None
+@dataclass(frozen=True)
+class OptionInfo:
+    """What parksim needs to know of one SUMO option."""
+
+    name: str  # SUMO's long name
+    takes_value: bool  # every type but BOOL
+    writes_file: bool  # an output, a log, a saved state
+
+
+_OPTION_LINE = re.compile(r'\s*<(?P<name>[\w.-]+) value="[^"]*"(?P<attributes>[^>]*)/>')
+_ATTRIBUTE = re.compile(r'(?P<key>\w+)="(?P<value>[^"]*)"')
+_SECTION_LINE = re.compile(r"\s*<(?P<section>[\w-]+)>\s*")
+
+
+@lru_cache(maxsize=1)
+def sumo_options() -> dict[str, OptionInfo]:
+    """Every name SUMO answers to (long names and synonyms, one-letter ones included) -> its
+    option, read once from the option template of the installed SUMO."""
+    import sumolib
+
+    with tempfile.TemporaryDirectory(prefix="parksim-options-") as tmp:
+        template = Path(tmp) / "template.xml"
+        subprocess.run(
+            [sumolib.checkBinary("sumo"), "--save-template", str(template), "--save-commented"],
+            capture_output=True,
+            timeout=60,
+            check=False,
+        )
+        lines = template.read_text(encoding="utf-8", errors="replace").splitlines()
+    names: dict[str, OptionInfo] = {}
+    section = ""
+    for line in lines:
+        if found := _SECTION_LINE.fullmatch(line):
+            section = found["section"]
+        elif found := _OPTION_LINE.match(line):
+            attributes = dict(_ATTRIBUTE.findall(found["attributes"]))
+            name, kind = found["name"], attributes.get("type", "")
+            writes = kind == "FILE" and not name.endswith("input-file")
+            writes = writes and (section in ("output", "report") or name.endswith("output"))
+            info = OptionInfo(name, kind != "BOOL", writes)
+            for alias in (name, *attributes.get("synonymes", "").split()):
+                names[alias] = info
+    return names
+
+
+def _options_named(tokens: Sequence[str], where: str) -> list[tuple[str, str | None]]:
+    """The options the tokens set, as SUMO reads them: (long name, value or None). A name SUMO
+    does not know is left as it is (SUMO's own check refuses it); an option that writes a file
+    must name a plain file."""
+    known = sumo_options()
+    found: list[tuple[str, str | None]] = []
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        i += 1
+        if token.startswith("--"):
+            name, eq, value = token[2:].partition("=")
+            aliases = [name]
+        elif token.startswith("-") and len(token) > 1:
+            aliases, eq, value = list(token[1:]), "", ""  # bundled one-letter flags: -vC FILE
+        else:
+            continue  # a stray value: SUMO refuses it itself
+        for j, alias in enumerate(aliases):
+            info = known.get(alias)
+            if info is None:
+                found.append((alias, None))
+                continue
+            given: str | None = value if eq else None
+            last = j == len(aliases) - 1
+            if not eq and last and i < len(tokens) and not tokens[i].startswith("-"):
+                if info.takes_value or tokens[i].lower() in ("true", "false", "on", "off"):
+                    given, i = tokens[i], i + 1
+            found.append((info.name, given))
+            if info.writes_file and (given is None or not NAME_PATTERN.fullmatch(given)):
+                raise SumoOutputError(
+                    f"{where}: --{info.name} writes a file: expected a plain file name (it is"
+                    f" written into the output folder), got {given!r}"
+                )
+    return found
+
+
+def written_by(tokens: Sequence[str]) -> list[str]:
+    """The plain file names the options ask SUMO to write."""
+    known = sumo_options()
+    return [
+        value
+        for name, value in _options_named(tokens, "--sumo-args")
+        if value is not None and name in known and known[name].writes_file
+    ]
 
 
 def parse_sumo_args(text: str | Sequence[str], where: str = "--sumo-args") -> tuple[str, ...]:
@@ -107,8 +196,7 @@ def parse_sumo_args(text: str | Sequence[str], where: str = "--sumo-args") -> tu
         raise SumoOutputError(f"{where}: cannot split {text!r} ({err})") from None
     if tokens and not tokens[0].startswith("-"):
         raise SumoOutputError(f"{where}: expected SUMO options (--name value), got {tokens[0]!r}")
-    for token in tokens:
-        name = _option_name(token)
+    for name, _ in _options_named(tokens, where):
         if name in CONTROLLED:
             raise SumoOutputError(
                 f"{where}: --{name} is set by parksim for every episode; leave it out"
@@ -127,15 +215,21 @@ class SumoOutputs:
     def args(self, label: str) -> list[str]:
         """The SUMO options of one episode (its files named by ``label``)."""
         out: list[str] = []
-        if self.kinds:
+        if self.writes:
             out += ["--output-prefix", f"{self.folder / label}."]
             for kind in self.kinds:
                 out += OUTPUT_OPTIONS[kind]
         return out + list(self.extra_args)
 
     def files(self, label: str) -> list[Path]:
-        """The files one episode writes."""
-        return [self.folder / f"{label}.{OUTPUT_OPTIONS[k][1]}" for k in self.kinds]
+        """The files one episode writes (``--sumo-output``'s, then those ``--sumo-args`` name)."""
+        names = [OUTPUT_OPTIONS[k][1] for k in self.kinds] + written_by(self.extra_args)
+        return [self.folder / f"{label}.{name}" for name in names]
+
+    @property
+    def writes(self) -> bool:
+        """Whether SUMO writes files into the folder."""
+        return bool(self.kinds or written_by(self.extra_args))
 
     def check(self, net: Path) -> None:
         """Ask SUMO once whether it accepts the options (an empty run on ``net``), so a typo is
@@ -144,21 +238,31 @@ class SumoOutputs:
             return
         import sumolib
 
-        done = subprocess.run(
-            [
-                sumolib.checkBinary("sumo"),
-                "-n",
-                str(net),
-                *self.extra_args,
-                "--end",
-                "0",
-                "--no-step-log",
-                "true",
-            ],
-            capture_output=True,
-            text=True,
-            timeout=60,
-        )
+        with tempfile.TemporaryDirectory(prefix="parksim-check-") as tmp:  # what it writes
+            try:
+                done = subprocess.run(
+                    [
+                        sumolib.checkBinary("sumo"),
+                        "-n",
+                        str(Path(net).resolve()),
+                        "--output-prefix",
+                        f"{tmp}/",
+                        *self.extra_args,
+                        "--end",
+                        "0",
+                        "--no-step-log",
+                        "true",
+                    ],
+                    capture_output=True,
+                    text=True,
+                    timeout=60,
+                    cwd=tmp,
+                    stdin=subprocess.DEVNULL,
+                )
+            except subprocess.TimeoutExpired:
+                raise SumoOutputError(
+                    "--sumo-args: SUMO did not finish an empty run with them within 60 s"
+                ) from None
         errors = [ln.strip() for ln in done.stderr.splitlines() if ln.strip()]
         if done.returncode != 0:
             detail = " ".join(errors[:2]) if errors else f"exit code {done.returncode}"
@@ -172,11 +276,13 @@ def sumo_outputs(
     chosen = parse_kinds(kinds) if kinds else ()
     extra = parse_sumo_args(sumo_args) if sumo_args else ()
     named = {OUTPUT_OPTIONS[k][0][2:] for k in chosen}
-    for token in extra:
-        if _option_name(token) in named:
+    for name, _ in _options_named(extra, "--sumo-args"):
+        if name in named:
             raise SumoOutputError(
-                f"--sumo-args: {token.split('=', 1)[0]} is what --sumo-output writes; name it once"
+                f"--sumo-args: --{name} is what --sumo-output writes; name it once"
             )
+    if Path(folder).exists() and not Path(folder).is_dir():
+        raise SumoOutputError(f"{folder}: is a file, expected a folder for SUMO's outputs")
     return SumoOutputs(Path(folder), chosen, extra)
 
 
