@@ -564,3 +564,11 @@ def test_bayes_with_range_sensing_on_a_long_aisle_plans_without_recursing_too_de
     )
     record = run(str(path), strategy="bayes")
     assert record.outcome == "parked" and record.approximate
+
+
+def test_a_sweep_into_a_link_to_nowhere_is_refused_and_creates_nothing(tmp_path, capsys):
+    out, elsewhere = tmp_path / "o.csv", tmp_path / "elsewhere.csv"
+    out.symlink_to(elsewhere)
+    message = bad_input(capsys, ["sweep", PAPER_IVA, "--seeds", "1", "--out", str(out)])
+    assert message.startswith(f"{out}: is a link to a file that does not exist")
+    assert not elsewhere.exists()

@@ -57,6 +57,7 @@ def check_replaceable(path: Path, kind: str, consent: bool, how: str) -> None:
     """Refuse to replace ``path`` without consent, or at all if it is not ``kind``."""
     if path.is_dir():
         raise ResultsError(f"{path}: is a directory, where the sweep writes {kind}")
+    refuse_dangling_link(path)
     if not path.exists():
         return
     if not is_ours(path, kind):
@@ -66,6 +67,14 @@ def check_replaceable(path: Path, kind: str, consent: bool, how: str) -> None:
         )
     if not consent:
         raise ResultsError(f"{path}: already exists; {how}")
+
+
+def refuse_dangling_link(path: Path) -> None:
+    """A link to nowhere would make the sweep create a file wherever it points."""
+    if path.is_symlink() and not path.exists():
+        raise ResultsError(
+            f"{path}: is a link to a file that does not exist; remove it or choose another --out"
+        )
 
 
 def check_out_name(out: str | Path) -> None:
@@ -82,6 +91,7 @@ def check_sweep_outputs(out: str | Path, resume: bool, overwrite: bool, plots: b
     """Before a sweep starts: every file it will write may be written."""
     check_out_name(out)
     path = Path(out)
+    refuse_dangling_link(path)
     if path.parent.is_dir() and lock_path(path).exists():  # a running sweep: say so first
         acquire_lock(path).release()
     if overwrite and path.is_file() and path.stat().st_size and not is_sweep_csv(path):

@@ -6,7 +6,6 @@ place at the end, so a failed import leaves DIR as it was and nothing is written
 
 from __future__ import annotations
 
-import math
 import os
 import shutil
 import tempfile
@@ -117,6 +116,9 @@ def _build(osm: Path, extract: OsmExtract, work: Path, name: str, size: StallSiz
     return stalls, entrance, exit_, door
 
 
+STALL_RANGE_M = (0.5, 50.0)  # a stall's width and depth
+
+
 def import_osm(
     osm: Path,
     out_dir: Path,
@@ -127,8 +129,9 @@ def import_osm(
     overwrite: bool = False,
 ) -> ImportResult:
     """Write ``<name>.net.xml``, ``<name>.add.xml`` and ``<name>.toml`` into ``out_dir``."""
-    if not all(math.isfinite(v) and v > 0 for v in (size.width, size.depth)):
-        raise OsmImportError(f"stall size: expected positive metres, got {size}")
+    if not all(STALL_RANGE_M[0] <= v <= STALL_RANGE_M[1] for v in (size.width, size.depth)):
+        low, high = STALL_RANGE_M  # beyond it the stalls of one aisle are without number
+        raise OsmImportError(f"stall size: expected metres from {low:g} to {high:g}, got {size}")
     if not osm.is_file():
         raise OsmImportError(f"{osm}: no such file")
     stem = _names(osm, name)

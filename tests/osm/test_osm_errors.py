@@ -82,8 +82,10 @@ def test_files_already_in_dir_are_kept_unless_overwrite_is_given(tmp_path, capsy
         (["{lot}", "--out", "{tmp}/no/such/parent/out"], "no such folder"),
         (["{lot}", "--out", "{tmp}/out", "--door", "1;2"], "--door: expected X,Y"),
         (["{lot}", "--out", "{tmp}/out", "--door", "1e6,0"], "outside the network"),
-        (["{lot}", "--out", "{tmp}/out", "--stall-width", "0"], "positive metres"),
-        (["{lot}", "--out", "{tmp}/out", "--stall-depth", "nan"], "positive metres"),
+        (["{lot}", "--out", "{tmp}/out", "--stall-width", "0"], "metres from 0.5 to 50"),
+        (["{lot}", "--out", "{tmp}/out", "--stall-depth", "nan"], "metres from 0.5 to 50"),
+        (["{lot}", "--out", "{tmp}/out", "--stall-width", "1e-9"], "metres from 0.5 to 50"),
+        (["{lot}", "--out", "{tmp}/out", "--stall-depth", "1e9"], "metres from 0.5 to 50"),
     ],
     ids=[
         "missing file",
@@ -93,6 +95,8 @@ def test_files_already_in_dir_are_kept_unless_overwrite_is_given(tmp_path, capsy
         "far door",
         "zero width",
         "nan depth",
+        "stalls without number",
+        "a stall deeper than any lot",
     ],
 )
 def test_bad_arguments_are_refused_in_one_line(argv, words, tmp_path, capsys):
