@@ -186,9 +186,9 @@ def parse_level(text: str) -> InformationSettings:
         elif name == "delayed":
             fields["period_s"] = _number(part, arg, f"a period in seconds >= {MIN_PERIOD_S:g}")
         elif name == "biased":
-            bias, _, drift = arg.partition("/")
+            bias, slash, drift = arg.partition("/")
             fields["bias_spots"] = _number(part, bias, "a bias in spots")
-            if drift:
+            if slash:  # "biased:5/" names a drift and gives none
                 fields["drift_per_hour"] = _number(part, drift, "a drift in spots per hour")
         elif name == "range":
             k = _number(part, arg, "a whole number of nodes >= 1")

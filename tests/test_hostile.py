@@ -442,7 +442,9 @@ def test_an_information_level_reads_back_as_itself(level):
     assert parse_level(settings.level) == settings
 
 
-@pytest.mark.parametrize("level", ["noisy:1e308", "biased:-1e300", "delayed:1e7", "range:10000000"])
+@pytest.mark.parametrize(
+    "level", ["noisy:1e308", "biased:-1e300", "delayed:1e7", "range:10000000", "biased:5/"]
+)
 def test_an_information_level_beyond_its_bound_is_one_line(level, capsys, tmp_path):
     from parksim.cli import main
 
