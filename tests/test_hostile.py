@@ -470,7 +470,7 @@ def test_crowd_numbers_beyond_their_bounds_are_one_line(extra, capsys, tmp_path)
 # --- found by a second attack pass: SUMO options in disguise, decision logs, links ---------
 @pytest.mark.parametrize(
     "text", ["--net x.net.xml", "-vn x.net.xml", "-C /tmp/c.xml", "--save-config c.xml",
-             "--configuration other.cfg", "-W", "--routes r.xml"],
+             "--configuration other.cfg", "-W", "--routes r.xml", "--eager-insert false"],
 )  # fmt: skip
 def test_options_parksim_sets_are_refused_however_sumo_spells_them(text):
     from parksim.sumo.outputs import SumoOutputError, parse_sumo_args

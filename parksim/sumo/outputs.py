@@ -72,6 +72,7 @@ CONTROLLED = frozenset(
         "no-warnings",
         "duration-log.disable",
         "collision.action",
+        "eager-insert",
         "delay",
         "ignore-junction-blocker",
     }
