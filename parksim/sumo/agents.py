@@ -213,7 +213,8 @@ class SumoAgent:
         return True
 
     def driven(self) -> float:
-        return self.api.vehicle.getDistance(self.vehicle) - self.odo0
+        """Metres driven past the gate (none for a car that gave up before reaching it)."""
+        return max(0.0, self.api.vehicle.getDistance(self.vehicle) - self.odo0)
 
     def finish_parked(self) -> None:
         veh, vid = self.api.vehicle, self.vehicle
@@ -525,7 +526,7 @@ class RerouteAgent(SumoAgent):
 
     def give_up(self, elapsed: float, waited: float) -> None:
         self.log.replans = self.reroutes
-        self.log.finish("no_spot", elapsed + waited, self.odometer - self.odo0)
+        self.log.finish("no_spot", elapsed + waited, max(0.0, self.odometer - self.odo0))
 
     def search(self, now: float) -> None:
         log, veh, vid = self.log, self.api.vehicle, self.vehicle

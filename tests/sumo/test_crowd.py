@@ -75,3 +75,17 @@ def test_same_seed_same_rows_in_sumo(inline):
         [{k: v for k, v in r.row().items() if k not in drop} for r in x.records] for x in (a, b)
     ]
     assert len(rows[0]) > 5 and rows[0] == rows[1] and a.timeline == b.timeline
+
+
+def test_a_car_stuck_before_the_gate_has_driven_nothing_in_the_lot():
+    """The crowd scenario's entrance backs up: cars that time out before the gate record 0 m,
+    not the negative distance still to go to the gate."""
+    from parksim.scenario import load_scenario
+
+    sc = load_scenario("scenarios/crowd.toml").with_occupancy(0.85)
+    pop = SearcherSettings(600.0, (("guarded", 0.7), ("meek", 0.3)), duration_s=900.0)
+    records = run_population(sc, pop, 4, "sumo").records
+    stuck = [r for r in records if r.outcome == "timeout" and list(r.path) == ["entrance"]]
+    assert stuck  # the jam this seed is known for
+    assert all(r.drive_m == 0.0 for r in stuck)
+    assert min(r.drive_m for r in records) >= 0.0
