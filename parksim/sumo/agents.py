@@ -383,7 +383,11 @@ class PlannerAgent(SumoAgent):
     def search(self, now: float) -> None:
         log, veh, vid = self.log, self.api.vehicle, self.vehicle
         if not self.world.on_net(vid):
-            raise RuntimeError(f"{vid} left the network on {self.last_edge}")
+            if not self.world.removes_gridlocked:
+                raise RuntimeError(f"{vid} left the network on {self.last_edge}")
+            # SUMO took it off, stuck in a gridlock: it gave up, having driven to its last node
+            log.finish("no_spot", now - self.start_time, max(0.0, self.node_at - self.odo0))
+            return
         self.through_gate(now)
         if self.target is not None:
             if veh.isStoppedParking(vid):

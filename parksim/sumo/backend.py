@@ -47,6 +47,11 @@ SEARCHER_ROUTE = "ego_start"
 # other inside a junction would stand there for ever (teleporting is off): after standing this
 # long a junction blocker is ignored, as SUMO allows (``--ignore-junction-blocker``).
 JUNCTION_BLOCKER_S = 10.0
+# Many searchers lapping the same aisles can fill a ring of them bumper to bumper (the lot has
+# free stalls, but the cars that would reach them wait for each other round the ring). SUMO's own
+# remedy ends it: a car that has stood this long off a parking stop is taken off the net; a
+# searcher taken off counts as having given up (no_spot), a background car just leaves.
+GRIDLOCK_S = 120.0
 CROWD_OPTIONS = ("--ignore-junction-blocker", f"{JUNCTION_BLOCKER_S:g}")
 
 
@@ -96,6 +101,7 @@ class SumoWorld:
         self._spot_areas = [tuple(netmap.areas_of_spot(s.id)) for s in self.lot.spots]
         self._booked: dict[str, str] = {}  # searching vehicle -> the spot it booked
         self._all_booked: frozenset[str] | None = None  # their spots, until one changes
+        self.removes_gridlocked = False  # SUMO takes cars that stand too long off the net
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -268,7 +274,14 @@ class SumoBackend:
             rerouter = tuned_rerouter(scenario, netmap, stack) if rerouting else False
             api = stack.enter_context(
                 open_sumo(
-                    files, dt, seed, gui=gui, rerouter=rerouter, use_traci=use_traci, extra=extra
+                    files,
+                    dt,
+                    seed,
+                    gui=gui,
+                    rerouter=rerouter,
+                    use_traci=use_traci,
+                    extra=extra,
+                    gridlock_s=GRIDLOCK_S if population else None,
                 )
             )
             bg = Traffic(
@@ -277,6 +290,7 @@ class SumoBackend:
             world = SumoWorld(
                 api, netmap, scenario, bg, door, emission_class or scenario.episode.emission_class
             )
+            world.removes_gridlocked = population
             agents: list[SumoAgent] = []
             for searcher in searchers:
                 if searcher.strategy == REROUTE:

@@ -56,11 +56,14 @@ def open_sumo(
     rerouter: bool | Path = False,
     use_traci: bool = False,
     extra: Sequence[str] = (),
+    gridlock_s: float | None = None,
 ) -> Iterator[object]:
     """Start SUMO on a generated net; yields the API module: libsumo, or traci (over a socket)
     for sumo-gui or when ``use_traci`` asks for it; the rest of the code does not care which.
     ``extra``: further SUMO options, after parksim's own (outputs, ``--sumo-args``).
-    ``rerouter``: load the net's rerouter (True) or the one at that path (a tuned run)."""
+    ``rerouter``: load the net's rerouter (True) or the one at that path (a tuned run).
+    ``gridlock_s``: take a car that has stood this long off the net (SUMO's teleport, as
+    removal); None: never (a single searcher's drive is never cut short)."""
     chosen = rerouter if isinstance(rerouter, Path) else files.rerouter
     additional = str(files.additional) + (f",{chosen}" if rerouter else "")
     args = [
@@ -79,7 +82,8 @@ def open_sumo(
         "--duration-log.disable",
         "true",
         "--time-to-teleport",
-        "-1",
+        "-1" if gridlock_s is None else f"{gridlock_s:g}",
+        *(() if gridlock_s is None else ("--time-to-teleport.remove", "true")),
         "--collision.action",
         "warn",
         # every pending car of an edge is tried each step, not only the first: the pre-filled

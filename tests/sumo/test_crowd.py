@@ -3,6 +3,8 @@ counter every car reads is SUMO's occupancy at that step."""
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 
 from parksim.crowd import SearcherSettings
@@ -77,15 +79,16 @@ def test_same_seed_same_rows_in_sumo(inline):
     assert len(rows[0]) > 5 and rows[0] == rows[1] and a.timeline == b.timeline
 
 
-def test_a_car_stuck_before_the_gate_has_driven_nothing_in_the_lot():
-    """The crowd scenario's entrance backs up: cars that time out before the gate record 0 m,
-    not the negative distance still to go to the gate."""
+def test_a_gridlock_ends_as_cars_that_gave_up_not_as_an_hour_of_standing():
+    """The crowd scenario's lapping cars lock a ring of aisles on this seed: SUMO takes the
+    cars that stood too long off the net, each counted as having given up with what it drove
+    (never negative, even before the gate), and the lot flows again."""
     from parksim.scenario import load_scenario
 
     sc = load_scenario("scenarios/crowd.toml").with_occupancy(0.85)
     pop = SearcherSettings(600.0, (("guarded", 0.7), ("meek", 0.3)), duration_s=900.0)
     records = run_population(sc, pop, 4, "sumo").records
-    stuck = [r for r in records if r.outcome == "timeout" and list(r.path) == ["entrance"]]
-    assert stuck  # the jam this seed is known for
-    assert all(r.drive_m == 0.0 for r in stuck)
+    outcomes = Counter(r.outcome for r in records)
+    assert set(outcomes) <= {"parked", "no_spot"}, outcomes  # no timeout, no error
+    assert outcomes["parked"] > 0.8 * len(records)
     assert min(r.drive_m for r in records) >= 0.0
