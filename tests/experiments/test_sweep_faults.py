@@ -123,6 +123,11 @@ def _wait_for_rows(path: Path, rows: int, process: subprocess.Popen, timeout: fl
     pytest.fail("the sweep wrote no rows in time")
 
 
+# enough episodes (2,400, a few seconds) that the signal lands mid-sweep on a loaded machine too
+N_SEEDS = 300
+SEEDS = f"0..{N_SEEDS - 1}"
+
+
 @pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGINT])
 def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path, how):
     out, clean = tmp_path / "interrupted.csv", tmp_path / "clean.csv"
@@ -132,7 +137,7 @@ def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path,
         "--strategies",
         "guarded,prudent,meek,oracle",
         "--seeds",
-        "0..99",
+        SEEDS,
         "--occupancy",
         "0.5,0.8",
         "--workers",
@@ -155,7 +160,7 @@ def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path,
     else:
         assert code == -signal.SIGKILL
     written = len(lines_of(out))
-    assert 60 < written < 1 + 4 * 2 * 100, "the sweep was not interrupted mid-run"
+    assert 60 < written < 1 + 4 * 2 * N_SEEDS, "the sweep was not interrupted mid-run"
     # the pool's processes follow the sweep out (nothing left computing for nobody)
     gone, alive = psutil.wait_procs(
         [psutil.Process(p) for p in workers if psutil.pid_exists(p)], timeout=10
@@ -169,7 +174,7 @@ def test_an_interrupted_sweep_resumes_to_the_same_rows(small_scenario, tmp_path,
         plan_sweep(
             small_scenario,
             strategies="guarded,prudent,meek,oracle",
-            seeds="0..99",
+            seeds=SEEDS,
             occupancies=[0.5, 0.8],
             workers=2,
         ),
