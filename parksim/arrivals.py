@@ -17,6 +17,7 @@ from collections.abc import Sequence
 import numpy as np
 
 Rate = float | tuple[tuple[float, float], ...]
+MAX_PROFILE_PAIRS = 10_000  # a rate a minute for a week: more is a mistake, not a profile
 
 
 def segments(rate: Rate) -> tuple[tuple[float, float], ...]:
@@ -30,6 +31,8 @@ def profile_problem(pairs: Sequence) -> str | None:
     """What is wrong with a profile as written in a scenario (None if it is fine)."""
     if not pairs:
         return "expected at least one [start_s, rate] pair"
+    if len(pairs) > MAX_PROFILE_PAIRS:
+        return f"at most {MAX_PROFILE_PAIRS:,} pairs, got {len(pairs):,}"
     previous = -math.inf
     for i, pair in enumerate(pairs):
         if not isinstance(pair, (list, tuple)) or len(pair) != 2:

@@ -81,6 +81,7 @@ def test_a_profile_ending_at_zero_stops_the_clock():
         ([[0, -1]], ">= 0"),
         ([[0, 10, 3]], "pair"),
         ([[0, "x"]], "finite number"),
+        ([[60 * i, 10] for i in range(10_001)], "at most 10,000 pairs, got 10,001"),
     ],
 )
 def test_bad_profiles_are_named(pairs, words):

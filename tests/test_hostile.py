@@ -574,3 +574,18 @@ def test_a_sweep_into_a_link_to_nowhere_is_refused_and_creates_nothing(tmp_path,
     message = bad_input(capsys, ["sweep", PAPER_IVA, "--seeds", "1", "--out", str(out)])
     assert message.startswith(f"{out}: is a link to a file that does not exist")
     assert not elsewhere.exists()
+
+
+def test_a_scenario_file_too_big_to_be_one_is_refused_before_it_is_read(tmp_path, capsys):
+    from parksim.scenario.loader import MAX_SCENARIO_BYTES
+
+    path = tmp_path / "huge.toml"
+    with open(path, "wb") as f:  # sparse: the size is there, the bytes cost nothing
+        f.write(b"[layout]\nrows = 2\ncolumns = 4\n# ")
+        f.truncate(MAX_SCENARIO_BYTES + 1)
+    assert main(["run", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"parksim: error: {path}: expected a scenario file of at most {MAX_SCENARIO_BYTES:,}"
+        f" bytes, got {MAX_SCENARIO_BYTES + 1:,} bytes"
+    ]

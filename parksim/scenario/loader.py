@@ -170,6 +170,11 @@ def _flatten(data: Any, prefix: str = "") -> list[tuple[str, str]]:
     return [(prefix, repr(data))]
 
 
+# A scenario is a page of settings; even a fixed occupancy listing every spot of the largest lot
+# the schema accepts is about 3 MB. A bigger file is not a scenario, and would take long to parse.
+MAX_SCENARIO_BYTES = 16_000_000
+
+
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario file."""
     path = Path(path)
@@ -178,6 +183,12 @@ def load_scenario(path: str | Path) -> Scenario:
     if path.is_dir():
         raise ScenarioError(f"{path}: is a directory, expected a scenario file (.toml)")
     try:
+        size = path.stat().st_size
+        if size > MAX_SCENARIO_BYTES:  # refused before it is read, let alone parsed
+            raise ScenarioError(
+                f"{path}: expected a scenario file of at most {MAX_SCENARIO_BYTES:,} bytes,"
+                f" got {size:,} bytes"
+            )
         content = path.read_bytes()
     except OSError as err:
         raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
