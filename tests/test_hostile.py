@@ -490,6 +490,21 @@ def test_an_option_that_writes_a_file_takes_only_a_plain_name(text):
         parse_sumo_args(text)
 
 
+@pytest.mark.parametrize("text", ["--device.ssm.file /tmp/x.xml", "--device.toc.file=t.xml"])
+def test_a_device_file_sumo_writes_where_it_is_told_is_refused(text):
+    from parksim.sumo.outputs import SumoOutputError, parse_sumo_args
+
+    with pytest.raises(SumoOutputError, match="writes a file outside the output folder"):
+        parse_sumo_args(text)
+
+
+def test_the_output_suffix_is_parksim_s_to_set():
+    from parksim.sumo.outputs import SumoOutputError, parse_sumo_args
+
+    with pytest.raises(SumoOutputError, match="set by parksim"):
+        parse_sumo_args("--output-suffix .x")
+
+
 def test_files_sumo_args_write_go_into_the_output_folder(tmp_path):
     from parksim.sumo.outputs import sumo_outputs
 
@@ -589,3 +604,23 @@ def test_a_scenario_file_too_big_to_be_one_is_refused_before_it_is_read(tmp_path
         f"parksim: error: {path}: expected a scenario file of at most {MAX_SCENARIO_BYTES:,}"
         f" bytes, got {MAX_SCENARIO_BYTES + 1:,} bytes"
     ]
+
+
+@pytest.mark.parametrize("side", ["o.summary.csv", "o.cost_by_share.png", "o.csv"])
+def test_a_population_sweep_never_writes_through_a_link(tmp_path, capsys, side):
+    out, elsewhere = tmp_path / "out", tmp_path / "elsewhere"
+    out.mkdir()
+    elsewhere.mkdir()
+    (out / side).symlink_to(elsewhere / "victim")
+    crowd = ["crowd", PAPER_IVA, "--mix", "meek=1", "--rate", "60", "--duration", "60"]
+    message = bad_input(capsys, [*crowd, "--seeds", "0..0", "--out", str(out / "o.csv")])
+    assert message.endswith("is a link: refusing to write through it"), message
+    assert list(elsewhere.iterdir()) == []
+
+
+@pytest.mark.parametrize("seeds", ["0", "x", "5..2"])
+def test_a_population_sweep_with_bad_seeds_is_one_line(capsys, seeds, tmp_path):
+    crowd = ["crowd", PAPER_IVA, "--mix", "meek=1", "--rate", "60", "--duration", "60"]
+    message = bad_input(capsys, [*crowd, "--seeds", seeds, "--out", str(tmp_path / "o.csv")])
+    assert message.startswith("--seeds: "), message
+    assert list(tmp_path.iterdir()) == []

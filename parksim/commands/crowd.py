@@ -12,6 +12,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 from parksim.commands.flags import add_mix_flags, add_output_flags
 from parksim.episodes.backend import BACKENDS
@@ -156,13 +157,19 @@ def run_population_sweep(plan: PopulationPlan, args: argparse.Namespace, baselin
     from parksim.errors import BadInput
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.outputs import check_out_name
+    from parksim.experiments.store import ResultsError, holding_lock
 
     if args.resume and args.overwrite:
         raise BadInput("--resume and --overwrite: choose one")
     check_out_name(args.out)
     from parksim.crowd.plots import plot_path
 
+    for written_file in (Path(args.out), timeline_path(args.out)):
+        if written_file.is_symlink():
+            raise BadInput(f"{written_file}: is a link: refusing to write through it")
     for side in (summary_path(args.out), plot_path(args.out)):
+        if side.is_symlink():  # the summary and picture are replaced whole: never elsewhere
+            raise BadInput(f"{side}: is a link: refusing to write through it")
         if side.exists() and not (args.resume or args.overwrite):
             raise BadInput(f"{side}: already exists; add --resume or --overwrite to replace it")
     episodes = plan.episodes()
@@ -192,12 +199,16 @@ def run_population_sweep(plan: PopulationPlan, args: argparse.Namespace, baselin
             f"sweep stopped: {err}; every finished episode is in {args.out}: add --resume"
         ) from None
     print(file=sys.stderr)
-    frame = read_crowd(args.out)
-    table = summarise_crowd(frame, baseline)
-    written = [args.out, str(timeline_path(args.out)), str(summary_path(args.out))]
-    table.to_csv(summary_path(args.out), index=False)
-    if not args.no_plot and not table.empty:
-        written.append(str(plot_cost_by_share(table, args.out)))
+    try:
+        with holding_lock(args.out):  # no other sweep rewrites the CSV while it is summarised
+            frame = read_crowd(args.out)
+            table = summarise_crowd(frame, baseline)
+            written = [args.out, str(timeline_path(args.out)), str(summary_path(args.out))]
+            table.to_csv(summary_path(args.out), index=False)
+            if not args.no_plot and not table.empty:
+                written.append(str(plot_cost_by_share(table, args.out)))
+    except ResultsError as err:
+        raise BadInput(str(err)) from None
     print(format_summary(table))
     print("wrote " + ", ".join(written))
     return 0
@@ -212,8 +223,19 @@ def format_summary(table) -> str:
     return table[cols].to_string(index=False, float_format=lambda v: f"{v:.3g}")
 
 
+def seeds_of(text: str) -> Sequence[int]:
+    """The seeds a population sweep runs, or one line naming what is wrong with them."""
+    from parksim.errors import BadInput
+    from parksim.scenario import parse_seeds
+
+    try:
+        return parse_seeds(text)
+    except ValueError as err:
+        raise BadInput(f"--seeds: {err}") from None
+
+
 def cmd_crowd(args: argparse.Namespace) -> int:
-    from parksim.scenario import load_scenario, parse_seeds
+    from parksim.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     declared = scenario.searchers
@@ -227,7 +249,7 @@ def cmd_crowd(args: argparse.Namespace) -> int:
         args.scenario,
         mixes_of(args, scenario),
         occupancies(args.occupancy),
-        parse_seeds(args.seeds),
+        seeds_of(args.seeds),
         given(args.rate, "arrivals_per_hour", DEFAULT_RATE),
         given(args.duration, "duration_s", DEFAULT_DURATION_S),
         given(args.informed, "informed_share", 0.0),
@@ -244,7 +266,6 @@ def cmd_crowd(args: argparse.Namespace) -> int:
 def sweep_population(args: argparse.Namespace, scenario) -> int:
     """``parksim sweep`` on a scenario with ``[searchers]``: the population over the mixes."""
     from parksim.errors import BadInput
-    from parksim.scenario import parse_seeds
 
     for flag, value in (
         ("--strategies", args.strategies),
@@ -267,7 +288,7 @@ def sweep_population(args: argparse.Namespace, scenario) -> int:
         scenario.source,
         mixes_of(args, scenario),
         occupancy or None,
-        parse_seeds(args.seeds if args.seeds is not None else sweep.seeds),
+        seeds_of(args.seeds if args.seeds is not None else sweep.seeds),
         searchers.arrivals_per_hour,
         searchers.duration_s,
         searchers.informed_share,

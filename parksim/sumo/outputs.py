@@ -60,6 +60,7 @@ CONTROLLED = frozenset(
         "end",
         "time-to-teleport",
         "output-prefix",
+        "output-suffix",  # it would rename every output away from the names parksim lists
         "remote-port",
         "num-clients",
         "start",
@@ -104,6 +105,8 @@ class OptionInfo:
     name: str  # SUMO's long name
     takes_value: bool  # every type but BOOL
     writes_file: bool  # an output, a log, a saved state
+    # a file SUMO does not put under --output-prefix (a device's --device.ssm.file): refused
+    unplaceable: bool = False
 
 
 _OPTION_LINE = re.compile(r'\s*<(?P<name>[\w.-]+) value="[^"]*"(?P<attributes>[^>]*)/>')
@@ -136,7 +139,10 @@ def sumo_options() -> dict[str, OptionInfo]:
             name, kind = found["name"], attributes.get("type", "")
             writes = kind == "FILE" and not name.endswith("input-file")
             writes = writes and (section in ("output", "report") or name.endswith("output"))
-            info = OptionInfo(name, kind != "BOOL", writes)
+            # devices name their output files as text, not as files (--device.ssm.file): SUMO
+            # does not put them under the output prefix, so parksim cannot place them
+            unplaceable = section.endswith("_device") and name.endswith(".file")
+            info = OptionInfo(name, kind != "BOOL", writes, unplaceable)
             for alias in (name, *attributes.get("synonymes", "").split()):
                 names[alias] = info
     return names
@@ -170,6 +176,11 @@ def _options_named(tokens: Sequence[str], where: str) -> list[tuple[str, str | N
                 if info.takes_value or tokens[i].lower() in ("true", "false", "on", "off"):
                     given, i = tokens[i], i + 1
             found.append((info.name, given))
+            if info.unplaceable:
+                raise SumoOutputError(
+                    f"{where}: --{info.name} writes a file outside the output folder (SUMO"
+                    " does not give it the output prefix): not supported"
+                )
             if info.writes_file and (given is None or not NAME_PATTERN.fullmatch(given)):
                 raise SumoOutputError(
                     f"{where}: --{info.name} writes a file: expected a plain file name (it is"
