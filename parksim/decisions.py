@@ -179,6 +179,7 @@ class DecisionLog:
                     writer = csv.DictWriter(fh, fieldnames=COLUMNS)
                     writer.writeheader()
                     writer.writerows(rows)
+            os.chmod(staging, 0o666 & ~_umask())  # as any output file: mkstemp's is private
             os.replace(staging, out)
         except OSError as err:
             raise InputError(
@@ -197,3 +198,10 @@ def _rerouter_target(agent) -> str:
         stops = ()
     area = stops[0].stoppingPlaceID if stops else (agent.target_area or "")
     return f"area {area}"
+
+
+def _umask() -> int:
+    """The process's file-creation mask (read by setting it, then set back at once)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask

@@ -122,3 +122,16 @@ def test_the_pinned_pyarrow_matches_libsumos_arrow():
         [sys.executable, "-c", "import libsumo"], capture_output=True, text=True, check=True
     )
     assert done.stdout == "" and "pyarrow" not in done.stderr
+
+
+def test_the_log_is_readable_as_any_output_file(tmp_path: Path):
+    import os
+    import stat
+
+    mask = os.umask(0o022)
+    try:
+        out = tmp_path / "d.csv"
+        parksim.run(PAPER_IVA, strategy="meek", seed=0, decisions=out)
+    finally:
+        os.umask(mask)
+    assert stat.S_IMODE(out.stat().st_mode) == 0o644  # not mkstemp's private 0o600

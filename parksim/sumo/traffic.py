@@ -140,6 +140,10 @@ class Traffic:
         # a car whose stop ended leaves its area's count a step later: both steps may move it
         self.parking_changed = bool(ending or starting or self._ended_last_step)
         self._ended_last_step = bool(ending)
+        for vid in sim.getArrivedIDList():  # off the net before it parked (a gridlock
+            spot = self.holding.pop(vid, None)  # removal): its spot is free to claim again
+            if spot is not None and self.claims.get(spot) == vid:
+                del self.claims[spot]
         for vid in ending:
             self.parked_in.pop(vid, None)
             if vid in self.searcher_spots:  # a searcher leaves after its stay

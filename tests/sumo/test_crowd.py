@@ -92,3 +92,33 @@ def test_a_gridlock_ends_as_cars_that_gave_up_not_as_an_hour_of_standing():
     assert set(outcomes) <= {"parked", "no_spot"}, outcomes  # no timeout, no error
     assert outcomes["parked"] > 0.8 * len(records)
     assert min(r.drive_m for r in records) >= 0.0
+
+
+def test_a_car_taken_off_in_a_gridlock_leaves_no_claim_behind():
+    """No spot stays claimed by a car that has left the net: a background car SUMO removed from
+    a gridlock frees the spot it was heading for."""
+    from parksim.scenario import load_scenario
+
+    sc = load_scenario("scenarios/crowd.toml").with_occupancy(0.85)
+    stale: list[tuple[float, str]] = []
+    gone: set[str] = set()  # cars that left the net, one way or another
+
+    def watch(agent, knowledge):
+        world = agent.world
+        if getattr(world, "watched", False):
+            return
+        world.watched, step = True, world.step
+
+        def checked_step():
+            now = step()
+            gone.update(world.api.simulation.getArrivedIDList())
+            stale.extend((now, v) for v in world.traffic.claims.values() if v in gone)
+            return now
+
+        world.step = checked_step
+
+    pop = SearcherSettings(
+        600.0, (("guarded", 0.7), ("meek", 0.3)), duration_s=900.0, informed_share=0.5
+    )
+    run_population(sc, pop, 4, "sumo", on_decision=watch)
+    assert stale == []
