@@ -624,3 +624,10 @@ def test_a_population_sweep_with_bad_seeds_is_one_line(capsys, seeds, tmp_path):
     message = bad_input(capsys, [*crowd, "--seeds", seeds, "--out", str(tmp_path / "o.csv")])
     assert message.startswith("--seeds: "), message
     assert list(tmp_path.iterdir()) == []
+
+
+def test_rest_without_a_population_is_refused(capsys, tmp_path):
+    message = bad_input(
+        capsys, ["sweep", PAPER_IVA, "--rest", "meek", "--out", str(tmp_path / "o.csv")]
+    )
+    assert message == "--rest: only for a scenario with [searchers] (a population)"

@@ -55,7 +55,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         from parksim.commands.crowd import sweep_population
 
         return sweep_population(args, scenario)
-    for flag in ("mix", "penetration", "baseline"):
+    for flag in ("mix", "penetration", "rest", "baseline"):
         if getattr(args, flag) is not None:
             raise BadInput(f"--{flag}: only for a scenario with [searchers] (a population)")
     if args.retry_errors and not args.resume:
