@@ -263,22 +263,30 @@ def cmd_crowd(args: argparse.Namespace) -> int:
     return run_population_sweep(plan, args, baseline_of(args, scenario))
 
 
+def refuse_flags(given: Sequence[tuple[str, object]], why: str) -> None:
+    """The single-ego flags a population takes no use of: the first one given, in one line."""
+    from parksim.errors import BadInput
+
+    for flag, value in given:
+        if value is not None:
+            raise BadInput(f"{flag}: not for a population ({why})")
+
+
 def sweep_population(args: argparse.Namespace, scenario) -> int:
     """``parksim sweep`` on a scenario with ``[searchers]``: the population over the mixes."""
     from parksim.errors import BadInput
 
-    for flag, value in (
-        ("--strategies", args.strategies),
-        ("--information", args.information),
-        ("--batch", args.batch),
-        ("--sumo-output", args.sumo_output),
-        ("--sumo-args", args.sumo_args),
-    ):
-        if value is not None:
-            raise BadInput(
-                f"{flag}: not for a population ({scenario.source} has [searchers]: its mix, or"
-                " --mix / --penetration, sets the strategies)"
-            )
+    refuse_flags(
+        (
+            ("--strategies", args.strategies),
+            ("--information", args.information),
+            ("--batch", args.batch),
+            ("--sumo-output", args.sumo_output),
+            ("--sumo-args", args.sumo_args),
+        ),
+        f"{scenario.source} has [searchers]: its mix, or --mix / --penetration, sets the"
+        " strategies",
+    )
     if args.retry_errors:
         raise BadInput("--retry-errors: not for a population (--resume runs the missing episodes)")
     searchers, sweep = scenario.searchers, scenario.sweep
@@ -308,23 +316,21 @@ def run_population_once(args: argparse.Namespace, scenario) -> int:
     import pandas as pd
 
     from parksim.crowd.summary import summarise_crowd
-    from parksim.errors import BadInput
 
-    for flag, value in (
-        ("--strategy", args.strategy),
-        ("--trace", args.trace or None),
-        ("--plot", args.plot),
-        ("--decisions", args.decisions),
-        ("--gui", getattr(args, "gui", False) or None),
-        ("--json", args.json or None),
-        ("--sumo-output", args.sumo_output),
-        ("--sumo-args", args.sumo_args),
-    ):
-        if value is not None:
-            raise BadInput(
-                f"{flag}: not for a population ({scenario.source} has [searchers]: its mix sets"
-                " the strategies; --out writes a row per vehicle)"
-            )
+    refuse_flags(
+        (
+            ("--strategy", args.strategy),
+            ("--trace", args.trace or None),
+            ("--plot", args.plot),
+            ("--decisions", args.decisions),
+            ("--gui", getattr(args, "gui", False) or None),
+            ("--json", args.json or None),
+            ("--sumo-output", args.sumo_output),
+            ("--sumo-args", args.sumo_args),
+        ),
+        f"{scenario.source} has [searchers]: its mix sets the strategies; --out writes a row"
+        " per vehicle",
+    )
     searchers = scenario.searchers
     plan = PopulationPlan(
         scenario.source,

@@ -14,29 +14,15 @@ from parksim.crowd.summary import read_crowd
 from parksim.crowd.sweep import CrowdEpisode, run_crowd_sweep, timeline_path
 from parksim.experiments.store import ResultsBusy, lock_path
 from parksim.scenario.searchers import penetration
+from tests.crowd.lots import TIMING, write_scenario
 from tests.experiments.sweep_support import local_cluster
-
-SCENARIO = """
-name = "crowdlot"
-[layout]
-rows = 3
-columns = 8
-row_gap = 19.0
-col_gap = 2.7
-[traffic]
-arrivals_per_hour = 120.0
-stay_mean_s = 300.0
-warmup_s = 30.0
-"""
-TIMING = ["planner_ms_mean", "planner_ms_max"]
 
 
 @pytest.fixture
 def episodes(tmp_path: Path) -> list[CrowdEpisode]:
-    path = tmp_path / "crowdlot.toml"
-    path.write_text(SCENARIO)
+    path = write_scenario(tmp_path)
     return [
-        CrowdEpisode(str(path), mix, 0.8, seed, 600.0, 300.0, "graph", None, 0.5)
+        CrowdEpisode(path, mix, 0.8, seed, 600.0, 300.0, "graph", None, 0.5)
         for mix in penetration("guarded=0.2..1:0.4", "meek")
         for seed in range(3)
     ]

@@ -12,27 +12,12 @@ from parksim.crowd.mixes import parse_mix, penetration
 from parksim.crowd.summary import read_crowd, summarise_crowd
 from parksim.crowd.sweep import CrowdEpisode, run_crowd_sweep, timeline_path
 from parksim.errors import InputError
-
-SCENARIO = """
-name = "crowdlot"
-[layout]
-rows = 3
-columns = 8
-row_gap = 19.0
-col_gap = 2.7
-[traffic]
-arrivals_per_hour = 120.0
-stay_mean_s = 300.0
-warmup_s = 30.0
-"""
-TIMING = ["planner_ms_mean", "planner_ms_max"]
+from tests.crowd.lots import TIMING, write_scenario
 
 
 @pytest.fixture
 def scenario(tmp_path: Path) -> str:
-    path = tmp_path / "crowdlot.toml"
-    path.write_text(SCENARIO)
-    return str(path)
+    return write_scenario(tmp_path)
 
 
 def episodes(scenario: str) -> list[CrowdEpisode]:

@@ -11,22 +11,17 @@ import pytest
 from parksim.cli import main
 from parksim.crowd.sweep import timeline_path
 from parksim.scenario import keys_table, load_scenario
+from tests.crowd.lots import CROWD_LOT, CROWD_TRAFFIC, write_scenario
 
-LOT = """
-name = "crowdlot"
-[layout]
-rows = 3
-columns = 8
-row_gap = 19.0
-col_gap = 2.7
+LOT = (
+    CROWD_LOT
+    + """
 [occupancy]
 mode = "random"
 free_fraction = 0.2
-[traffic]
-arrivals_per_hour = 120.0
-stay_mean_s = 300.0
-warmup_s = 30.0
 """
+    + CROWD_TRAFFIC
+)
 SEARCHERS = """
 [searchers]
 arrivals_per_hour = 300
@@ -35,20 +30,14 @@ duration_s = 600
 """
 
 
-def write(tmp_path: Path, text: str, name: str = "crowdlot.toml") -> str:
-    path = tmp_path / name
-    path.write_text(text)
-    return str(path)
-
-
 def test_the_section_is_read_into_the_population(tmp_path):
-    scenario = load_scenario(write(tmp_path, LOT + SEARCHERS))
+    scenario = load_scenario(write_scenario(tmp_path, LOT + SEARCHERS))
     pop = scenario.searchers
     assert pop is not None
     assert pop.arrivals_per_hour == 300.0 and pop.duration_s == 600.0
     assert pop.mix == (("guarded", 0.2), ("meek", 0.3), ("prudent", 0.5))
     assert (pop.informed_share, pop.background) == (0.0, "meek")
-    assert load_scenario(write(tmp_path, LOT, "plain.toml")).searchers is None
+    assert load_scenario(write_scenario(tmp_path, LOT, "plain.toml")).searchers is None
 
 
 def test_parksim_keys_prints_the_section():
@@ -79,7 +68,7 @@ def test_each_problem_is_one_line_and_exit_2(tmp_path, capsys, section, message)
     keys = {"arrivals_per_hour": "arrivals_per_hour = 300", "mix": "mix = { meek = 1 }"}
     for line in section.splitlines():
         keys[line.split("=")[0].strip()] = line
-    path = write(tmp_path, LOT + "[searchers]\n" + "\n".join(keys.values()) + "\n")
+    path = write_scenario(tmp_path, LOT + "[searchers]\n" + "\n".join(keys.values()) + "\n")
     assert main(["run", path]) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
@@ -96,7 +85,7 @@ def test_each_problem_is_one_line_and_exit_2(tmp_path, capsys, section, message)
     ],
 )
 def test_sweep_mixes_are_checked_when_the_file_is_read(tmp_path, capsys, sweep, message):
-    path = write(tmp_path, LOT + SEARCHERS + "[sweep]\n" + sweep + "\n")
+    path = write_scenario(tmp_path, LOT + SEARCHERS + "[sweep]\n" + sweep + "\n")
     assert main(["sweep", path, "--out", str(tmp_path / "x.csv")]) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
@@ -104,13 +93,13 @@ def test_sweep_mixes_are_checked_when_the_file_is_read(tmp_path, capsys, sweep, 
 
 
 def test_sweep_mixes_need_a_population(tmp_path, capsys):
-    path = write(tmp_path, LOT + '[sweep]\npenetration = "guarded=0..1:0.5"\n')
+    path = write_scenario(tmp_path, LOT + '[sweep]\npenetration = "guarded=0..1:0.5"\n')
     assert main(["run", path]) == 2
     assert "sweep.penetration: expected a [searchers] section" in capsys.readouterr().err
 
 
 def test_run_runs_the_population_and_writes_a_row_per_vehicle(tmp_path, capsys):
-    path = write(tmp_path, LOT + SEARCHERS)
+    path = write_scenario(tmp_path, LOT + SEARCHERS)
     assert main(["run", path, "--seed", "3"]) == 0
     shown = capsys.readouterr().out
     for name in ("guarded", "prudent", "meek (background)"):
@@ -131,14 +120,14 @@ def test_run_runs_the_population_and_writes_a_row_per_vehicle(tmp_path, capsys):
 
 
 def test_a_single_ego_scenario_refuses_run_out(tmp_path, capsys):
-    path = write(tmp_path, LOT)
+    path = write_scenario(tmp_path, LOT)
     assert main(["run", path, "--out", str(tmp_path / "x.csv")]) == 2
     assert "--out: only for a scenario with [searchers]" in capsys.readouterr().err
 
 
 def test_sweep_runs_the_penetration_of_the_sweep_section(tmp_path, capsys):
     sweep = '[sweep]\npenetration = "guarded=0.5..1:0.5"\nrest = "meek"\nseeds = "0..1"\n'
-    path = write(tmp_path, LOT + SEARCHERS + sweep)
+    path = write_scenario(tmp_path, LOT + SEARCHERS + sweep)
     out = tmp_path / "pen.csv"
     assert main(["sweep", path, "--occupancy", "0.7", "--out", str(out), "--no-plot"]) == 0
     rows = pd.read_csv(out)
@@ -157,7 +146,7 @@ def test_sweep_runs_the_penetration_of_the_sweep_section(tmp_path, capsys):
 
 
 def test_without_sweep_mixes_the_sweep_runs_the_section_mix(tmp_path):
-    path = write(tmp_path, LOT + SEARCHERS + '[sweep]\nseeds = "0..0"\n')
+    path = write_scenario(tmp_path, LOT + SEARCHERS + '[sweep]\nseeds = "0..0"\n')
     out = tmp_path / "own.csv"
     assert main(["sweep", path, "--out", str(out), "--no-plot"]) == 0
     rows = pd.read_csv(out)
