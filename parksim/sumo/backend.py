@@ -101,7 +101,6 @@ class SumoWorld:
         self._spot_areas = [tuple(netmap.areas_of_spot(s.id)) for s in self.lot.spots]
         self._booked: dict[str, str] = {}  # searching vehicle -> the spot it booked
         self._all_booked: frozenset[str] | None = None  # their spots, until one changes
-        self.removes_gridlocked = False  # SUMO takes cars that stand too long off the net
 
     def join(self, agents: Sequence[SumoAgent]) -> None:
         """The searching vehicles of this episode (the traffic leaves their spots to them)."""
@@ -124,6 +123,11 @@ class SumoWorld:
         if self.traffic.parking_changed:  # only a car starting or ending a stop moves it
             self._counter = None
         return self.api.simulation.getTime()
+
+    @property
+    def removes_gridlocked(self) -> bool:
+        """Whether SUMO takes cars that stand too long off the net (populations)."""
+        return self.traffic.removes_gridlocked
 
     def on_net(self, vehicle: str) -> bool:
         """Is ``vehicle`` in the network (inserted, not yet arrived)? One query per step."""
@@ -285,12 +289,17 @@ class SumoBackend:
                 )
             )
             bg = Traffic(
-                api, netmap, scenario.traffic, seed, door, mirror_twins=rerouting and netmap.twins
+                api,
+                netmap,
+                scenario.traffic,
+                seed,
+                door,
+                mirror_twins=rerouting and netmap.twins,
+                removes_gridlocked=population,
             )
             world = SumoWorld(
                 api, netmap, scenario, bg, door, emission_class or scenario.episode.emission_class
             )
-            world.removes_gridlocked = population
             agents: list[SumoAgent] = []
             for searcher in searchers:
                 if searcher.strategy == REROUTE:

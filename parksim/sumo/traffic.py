@@ -54,6 +54,7 @@ class Traffic:
     seed: int
     door_xy: tuple[float, float]
     mirror_twins: bool = False  # park a shadow in a held spot's other area (sumo-reroute)
+    removes_gridlocked: bool = False  # SUMO takes cars that stand too long off the net
     claims: dict[str, str] = field(default_factory=dict)  # spot -> background car
     holding: dict[str, str] = field(default_factory=dict)  # background car -> spot
     parked_in: dict[str, str] = field(default_factory=dict)  # parked car -> area
@@ -140,10 +141,11 @@ class Traffic:
         # a car whose stop ended leaves its area's count a step later: both steps may move it
         self.parking_changed = bool(ending or starting or self._ended_last_step)
         self._ended_last_step = bool(ending)
-        for vid in sim.getArrivedIDList():  # off the net before it parked (a gridlock
-            spot = self.holding.pop(vid, None)  # removal): its spot is free to claim again
-            if spot is not None and self.claims.get(spot) == vid:
-                del self.claims[spot]
+        if self.removes_gridlocked:  # a car taken off before it parked frees its claim
+            for vid in sim.getArrivedIDList():
+                spot = self.holding.pop(vid, None)
+                if spot is not None and self.claims.get(spot) == vid:
+                    del self.claims[spot]
         for vid in ending:
             self.parked_in.pop(vid, None)
             if vid in self.searcher_spots:  # a searcher leaves after its stay
