@@ -23,6 +23,16 @@ FROZEN_STAY_S = 1e7  # parked "forever" when the lot is frozen
 MIN_STAY_S = 1.0  # a pre-filled car stays at least this long
 
 
+def draw_stay(rng: np.random.Generator, settings: TrafficSettings) -> float:
+    """One parking time from the scenario's stay distribution (one draw, none when fixed)."""
+    if settings.stay_distribution == "fixed":
+        return settings.stay_mean_s
+    if settings.stay_distribution == "lognormal":
+        mu = math.log(max(settings.stay_mean_s, 1e-9)) - settings.stay_sigma**2 / 2
+        return float(rng.lognormal(mu, settings.stay_sigma))
+    return float(rng.exponential(settings.stay_mean_s))
+
+
 class TrafficDraws:
     """Every random number the background traffic of one episode uses."""
 
@@ -43,15 +53,9 @@ class TrafficDraws:
 
     def stay(self) -> float:
         """One parking time (no draw in a frozen lot: its cars stay)."""
-        s = self.settings
         if self.frozen:
             return FROZEN_STAY_S
-        if s.stay_distribution == "fixed":
-            return s.stay_mean_s
-        if s.stay_distribution == "lognormal":
-            mu = math.log(max(s.stay_mean_s, 1e-9)) - s.stay_sigma**2 / 2
-            return float(self._stays.lognormal(mu, s.stay_sigma))
-        return float(self._stays.exponential(s.stay_mean_s))
+        return draw_stay(self._stays, self.settings)
 
     def remaining_stay(self) -> float:
         """What is left of a pre-filled car's stay: part of it is over, unless the stay is

@@ -10,7 +10,6 @@ another changes the strategy of the fewest vehicles (a paired comparison across 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,6 +17,8 @@ import numpy as np
 from parksim.crowd.settings import SearcherSettings
 from parksim.scenario import TrafficSettings
 from parksim.streams import POPULATION_STREAM
+from parksim.traffic_draws import MIN_STAY_S
+from parksim.traffic_draws import draw_stay as traffic_stay
 
 CLOCK, STRATEGY, STAY, BACKGROUND_CLOCK, BACKGROUND_STAY = 0, 1, 2, 3, 4
 VEHICLE_PREFIX = "v"  # background cars are p..., a..., s...: searchers must not be
@@ -43,12 +44,7 @@ def population_stream(seed: int, which: int) -> np.random.Generator:
 
 def draw_stay(rng: np.random.Generator, traffic: TrafficSettings) -> float:
     """One parking time from the scenario's stay distribution (at least a second)."""
-    if traffic.stay_distribution == "fixed":
-        return max(traffic.stay_mean_s, 1.0)
-    if traffic.stay_distribution == "lognormal":
-        mu = math.log(max(traffic.stay_mean_s, 1e-9)) - traffic.stay_sigma**2 / 2
-        return max(float(rng.lognormal(mu, traffic.stay_sigma)), 1.0)
-    return max(float(rng.exponential(traffic.stay_mean_s)), 1.0)
+    return max(traffic_stay(rng, traffic), MIN_STAY_S)
 
 
 def strategy_of(u: float, mix: tuple[tuple[str, float], ...]) -> str:
