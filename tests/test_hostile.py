@@ -631,3 +631,22 @@ def test_rest_without_a_population_is_refused(capsys, tmp_path):
         capsys, ["sweep", PAPER_IVA, "--rest", "meek", "--out", str(tmp_path / "o.csv")]
     )
     assert message == "--rest: only for a scenario with [searchers] (a population)"
+
+
+def test_a_population_sweep_refused_for_its_output_prints_only_the_refusal(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "missing" / "o.csv"
+    crowd = ["crowd", PAPER_IVA, "--mix", "meek=1", "--rate", "60", "--duration", "60"]
+    done = subprocess.run(
+        [sys.executable, "-m", "parksim.cli", *crowd, "--seeds", "0..0", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
+    assert done.returncode == 2
+    assert done.stderr.splitlines() == [
+        f"parksim: error: --out {out}: the directory {out.parent} does not exist"
+    ]
+    assert list(tmp_path.iterdir()) == []

@@ -153,8 +153,8 @@ def run_population_sweep(plan: PopulationPlan, args: argparse.Namespace, baselin
     """Run the plan into ``args.out``; print the summary and the files written."""
     from parksim.crowd.plots import plot_cost_by_share
     from parksim.crowd.summary import read_crowd, summarise_crowd, summary_path
-    from parksim.crowd.sweep import run_crowd_sweep, timeline_path
-    from parksim.errors import BadInput
+    from parksim.crowd.sweep import check_outputs, run_crowd_sweep, timeline_path
+    from parksim.errors import BadInput, InputError
     from parksim.experiments.execute import ClusterUnavailable, SweepAborted
     from parksim.experiments.outputs import check_out_name
     from parksim.experiments.store import ResultsError, holding_lock
@@ -172,6 +172,10 @@ def run_population_sweep(plan: PopulationPlan, args: argparse.Namespace, baselin
             raise BadInput(f"{side}: is a link: refusing to write through it")
         if side.exists() and not (args.resume or args.overwrite):
             raise BadInput(f"{side}: already exists; add --resume or --overwrite to replace it")
+    try:  # before the plan line: a refusal is the only line
+        check_outputs(Path(args.out), args.resume, args.overwrite)
+    except InputError as err:
+        raise BadInput(str(err)) from None
     episodes = plan.episodes()
     where = (
         f"the Dask cluster at {plan.scheduler}" if plan.scheduler else f"{plan.workers} worker(s)"

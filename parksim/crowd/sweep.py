@@ -124,21 +124,28 @@ def _key_of(fields: list[str], header: list[str]) -> tuple[str, str, str]:
     return (fields[at["mix"]], repr(float(fields[at["lot_occupancy"]])), fields[at["seed"]])
 
 
-def prepare(out: Path, resume: bool, overwrite: bool) -> set[tuple[str, str, str]]:
-    """The episodes already done (resume), after dropping half-written ones; fresh files
-    otherwise. Existing files are never replaced without ``overwrite`` or ``resume``."""
+def check_outputs(out: Path, resume: bool, overwrite: bool) -> None:
+    """Whether the sweep may write ``out`` and its timeline (checks only: nothing is touched).
+    Existing files are never replaced without ``overwrite`` or ``resume``, nor foreign ones."""
     if not out.parent.is_dir():
         raise InputError(f"--out {out}: the directory {out.parent} does not exist")
-    tl = timeline_path(out)
-    exists = [p for p in (out, tl) if p.exists()]
+    exists = [p for p in (out, timeline_path(out)) if p.exists()]
     if exists and not (resume or overwrite):
         raise InputError(f"{exists[0]} exists: pass --resume to go on with it, or --overwrite")
-    for path, columns in ((out, ROW_COLUMNS), (tl, TIMELINE_FILE_COLUMNS)):
+    for path, columns in ((out, ROW_COLUMNS), (timeline_path(out), TIMELINE_FILE_COLUMNS)):
         if path.exists() and not _is_ours(path, columns):
             raise InputError(
                 f"{path}: exists and is not a population sweep's file: refusing to replace it"
                 " (move it away, or choose another --out)"
             )
+
+
+def prepare(out: Path, resume: bool, overwrite: bool) -> set[tuple[str, str, str]]:
+    """The episodes already done (resume), after dropping half-written ones; fresh files
+    otherwise."""
+    check_outputs(out, resume, overwrite)
+    tl = timeline_path(out)
+    exists = [p for p in (out, tl) if p.exists()]
     if overwrite or not exists:
         _rewrite(out, ROW_COLUMNS, [])
         _rewrite(tl, TIMELINE_FILE_COLUMNS, [])
@@ -195,8 +202,7 @@ def run_crowd_sweep(
     from parksim.experiments.store import acquire_lock
 
     out = Path(out)
-    if not out.parent.is_dir():
-        raise InputError(f"--out {out}: the directory {out.parent} does not exist")
+    check_outputs(out, resume, overwrite)  # before the lock: it is a file beside ``out``
     lock = acquire_lock(out)
     try:
         done = prepare(out, resume, overwrite)
