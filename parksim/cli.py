@@ -12,6 +12,7 @@ import json
 import os
 import sys
 from collections.abc import Callable, Sequence
+from typing import NoReturn
 
 from parksim.errors import BadInput, InputError
 from parksim.version import __version__
@@ -240,10 +241,20 @@ EXTENSIONS: tuple[str, ...] = (
 )
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a bad command line is one line and exit 2 as every other bad input (not
+    the usage text); its subcommands' parsers are of this class too."""
+
+    def error(self, message: str) -> NoReturn:
+        if message.endswith("expected one argument"):
+            message += " (a value that starts with '-' is given as --flag=VALUE)"
+        self.exit(EXIT_BAD_INPUT, f"parksim: error: {self.prog}: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     import importlib
 
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="parksim", description="Parking search with limited lot information."
     )
     parser.add_argument("--version", action="version", version=f"parksim {__version__}")

@@ -650,3 +650,21 @@ def test_a_population_sweep_refused_for_its_output_prints_only_the_refusal(tmp_p
         f"parksim: error: --out {out}: the directory {out.parent} does not exist"
     ]
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_bad_command_line_is_one_line_and_exit_2(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["run", PAPER_IVA, "--sumo-args", "--output-suffix=.x"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(
+        "parksim: error: parksim run: argument --sumo-args"
+    )
+    assert "--flag=VALUE" in err
+
+
+def test_a_population_into_a_directory_is_one_line(capsys, tmp_path):
+    crowd = ["crowd", PAPER_IVA, "--mix", "meek=1", "--rate", "60", "--duration", "60"]
+    message = bad_input(capsys, [*crowd, "--seeds", "0..0", "--out", str(tmp_path), "--overwrite"])
+    assert message.startswith(f"{tmp_path}: is a directory"), message
+    assert list(tmp_path.iterdir()) == []

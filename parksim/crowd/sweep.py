@@ -129,6 +129,10 @@ def check_outputs(out: Path, resume: bool, overwrite: bool) -> None:
     Existing files are never replaced without ``overwrite`` or ``resume``, nor foreign ones."""
     if not out.parent.is_dir():
         raise InputError(f"--out {out}: the directory {out.parent} does not exist")
+    if out.is_dir():
+        raise InputError(
+            f"{out}: is a directory; --out names the CSV file to write, e.g. {out / 'crowd.csv'}"
+        )
     exists = [p for p in (out, timeline_path(out)) if p.exists()]
     if exists and not (resume or overwrite):
         raise InputError(f"{exists[0]} exists: pass --resume to go on with it, or --overwrite")
