@@ -7,6 +7,7 @@ import pytest
 from parksim.episodes import run_searchers
 from parksim.episodes.backend import backend, searchers
 from parksim.record import OUTCOMES
+from tests.sumo.stepwatch import after_every_step
 
 pytestmark = pytest.mark.sumo
 
@@ -39,27 +40,17 @@ def test_two_searchers_beside_moving_traffic_never_share_a_stall(scenario):
     sc = scenario("paper_iva")
     bad: list = []
 
-    def check_every_step(agent, knowledge):
-        world = agent.world
-        if getattr(world, "checked", False):
-            return
-        world.checked, step = True, world.step
-
-        def checked_step():
-            now = step()
-            pa = world.api.parkingarea
-            held = [
-                sum(pa.getVehicleCount(a) for a in world.netmap.areas_of_spot(s.id))
-                for s in world.lot.spots
-            ]
-            if max(held) > 1 or world.counter() != held.count(0):
-                bad.append((now, held))
-            return now
-
-        world.step = checked_step
+    def check(world, now):
+        pa = world.api.parkingarea
+        held = [
+            sum(pa.getVehicleCount(a) for a in world.netmap.areas_of_spot(s.id))
+            for s in world.lot.spots
+        ]
+        if max(held) > 1 or world.counter() != held.count(0):
+            bad.append((now, held))
 
     records = run_searchers(
-        sc, ["guarded", "meek"], 2, "sumo", "exact", on_decision=check_every_step
+        sc, ["guarded", "meek"], 2, "sumo", "exact", on_decision=after_every_step(check)
     )
     assert [r.outcome for r in records if r.outcome not in ("parked", "no_spot", "timeout")] == []
     assert bad == []

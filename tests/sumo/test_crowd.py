@@ -9,6 +9,7 @@ import pytest
 
 from parksim.crowd import SearcherSettings
 from parksim.episodes.engine import run_population
+from tests.sumo.stepwatch import after_every_step
 
 pytestmark = pytest.mark.sumo
 
@@ -45,18 +46,14 @@ def test_no_stall_holds_two_cars_and_every_car_reads_the_true_counter(inline):
         reads[0] += 1
         if knowledge.counter != free_stalls(world)[1]:
             bad_reads.append((world.now(), agent.vehicle, knowledge.counter))
-        if getattr(world, "checked", False):
-            return
-        world.checked, step = True, world.step
+        watch_stalls(agent, knowledge)
 
-        def checked_step():
-            now = step()
-            held, _ = free_stalls(world)
-            if max(held) > 1:
-                bad_steps.append((now, held))
-            return now
+    def check_stalls(world, now):
+        held, _ = free_stalls(world)
+        if max(held) > 1:
+            bad_steps.append((now, held))
 
-        world.step = checked_step
+    watch_stalls = after_every_step(check_stalls)
 
     pop = SearcherSettings(360.0, MIX, duration_s=400.0)
     result = run_population(sc, pop, 1, "sumo", on_decision=check)
@@ -103,22 +100,12 @@ def test_a_car_taken_off_in_a_gridlock_leaves_no_claim_behind():
     stale: list[tuple[float, str]] = []
     gone: set[str] = set()  # cars that left the net, one way or another
 
-    def watch(agent, knowledge):
-        world = agent.world
-        if getattr(world, "watched", False):
-            return
-        world.watched, step = True, world.step
-
-        def checked_step():
-            now = step()
-            gone.update(world.api.simulation.getArrivedIDList())
-            stale.extend((now, v) for v in world.traffic.claims.values() if v in gone)
-            return now
-
-        world.step = checked_step
+    def check(world, now):
+        gone.update(world.api.simulation.getArrivedIDList())
+        stale.extend((now, v) for v in world.traffic.claims.values() if v in gone)
 
     pop = SearcherSettings(
         600.0, (("guarded", 0.7), ("meek", 0.3)), duration_s=900.0, informed_share=0.5
     )
-    run_population(sc, pop, 4, "sumo", on_decision=watch)
+    run_population(sc, pop, 4, "sumo", on_decision=after_every_step(check))
     assert stale == []
