@@ -159,8 +159,7 @@ class GraphAgent:
         world.wake(self.arrival_s)
 
     def _drive_m(self) -> float:
-        path = self.log.path
-        return sum(self.lot.edge_length(a, b) for a, b in zip(path, path[1:], strict=False))
+        return self.lot.path_length(self.log.path)
 
     def _elapsed(self) -> float:
         """Seconds since the gate: the distance driven at the constant speed."""
@@ -257,8 +256,8 @@ class GraphAgent:
                 world.wake(now + self.stay_s, lambda: world.release(spot))
             return
         if decision.next is None:  # every aisle driven without parking
-            dead_end = not self.lot.next_nodes(knowledge.prev, knowledge.here)  # no U-turn
-            if not world.dynamic or dead_end:  # a static lot has nothing left to find
+            stuck = not self.lot.can_lap(knowledge.prev, knowledge.here)  # no lap starts here
+            if not world.dynamic or stuck:  # a static lot has nothing left to find
                 self._finish("no_spot", self._elapsed() + self.patience)
                 return
             log.lap_complete(now)
@@ -273,7 +272,7 @@ class GraphAgent:
                 f"{log.strategy} chose {decision.next} from {knowledge.here}, which is not an"
                 " admissible move"
             )
-        self.driven += self.lot.edge_length(knowledge.here, decision.next)
+        self.driven += self.lot.drive_length(knowledge.prev, knowledge.here, decision.next)
         log.path.append(decision.next)
         self.heading_to = decision.next
         self.due = self.start_s + self._elapsed()

@@ -151,24 +151,35 @@ def check_sumo_speed(scenario: Scenario) -> None:
     """Refuse an ego speed at which SUMO cannot stop the car for the first stall it passes.
 
     The ego decides at a node a braking distance and a step ahead of it
-    (:func:`parksim.sumo.controller.decision_lead`); it enters at the start of the road outside
-    the gate, so that lead must fit in that road, or a free stall next to the entrance would be
-    sensed too late to brake for (the episode would differ from the graph's).
+    (:func:`parksim.sumo.controller.decision_lead`); it enters at the start of the road before
+    the gate (a generated grid's road outside, a network's entrance edge), so that lead must fit
+    in that road, or a free stall next to the entrance would be sensed too late to brake for
+    (the episode would differ from the graph's).
     """
     from parksim.sumo.controller import DECEL, LEAD_MARGIN, decision_lead
     from parksim.sumo.netgen import OUTSIDE_LENGTH
 
-    if scenario.network is not None:  # a network's lanes: the car books the places still ahead
-        return
+    road, what = OUTSIDE_LENGTH, "it drives before the gate"
+    if scenario.network is not None:
+        from parksim.scenario.model import sumo_lot_for
+
+        road = sumo_lot_for(scenario.network).edge_lengths[scenario.network.entrance]
+        what = f"of the entrance edge {scenario.network.entrance!r}"
     speed, dt = scenario.episode.speed_mps, scenario.traffic.step_length
-    if decision_lead(speed, dt) <= OUTSIDE_LENGTH:
+    if decision_lead(speed, dt) <= road:
         return
-    room = OUTSIDE_LENGTH - LEAD_MARGIN  # v^2 / (2 decel) + v dt = room, solved for v
+    room = road - LEAD_MARGIN  # v^2 / (2 decel) + v dt = room, solved for v
+    if room <= 0:
+        raise PlanError(
+            f"{scenario.source}: the entrance edge {scenario.network.entrance!r} is"  # type: ignore[union-attr]
+            f" {road:.2g} m long; the SUMO backend needs at least {LEAD_MARGIN:g} m to brake"
+            " for a place by the gate (start the entrance further out)"
+        )
     fastest = DECEL * (math.sqrt(dt**2 + 2 * room / DECEL) - dt)
     raise PlanError(
         f"{scenario.source}: episode.speed_mps: expected at most {fastest:.3g} on the SUMO"
         f" backend with a {dt:g} s step (the ego must be able to brake for a stall within the"
-        f" {OUTSIDE_LENGTH:g} m it drives before the gate), got {speed:g}"
+        f" {road:.3g} m {what}), got {speed:g}"
     )
 
 

@@ -100,6 +100,11 @@ class Lot:
     layout: object | None = None  # what a builder was given (the grid: its Layout)
     lengths: Mapping[tuple[str, str], float] = field(default_factory=dict, repr=False)
     # driven lengths of moves where they are not the straight line (a network's lane lengths)
+    turn_lengths: Mapping[tuple[str | None, str, str], float] = field(
+        default_factory=dict, repr=False
+    )
+    # (prev, node, next) -> the move's driven length where it depends on the way in (a
+    # junction's internal lanes); ``lengths`` holds the planner's one length for the move
     id_hint: str = ""  # how node ids look, for error messages
 
     # --- structure --------------------------------------------------------------------
@@ -180,6 +185,23 @@ class Lot:
         na, nb = self.nodes[a], self.nodes[b]
         return math.hypot(na.x - nb.x, na.y - nb.y)
 
+    def drive_length(self, prev: str | None, a: str, b: str) -> float:
+        """What a car drives for the move ``a -> b`` having come from ``prev``: the move's
+        length, unless the way in changes it (:attr:`turn_lengths`)."""
+        if self.turn_lengths:
+            known = self.turn_lengths.get((prev, a, b))
+            if known is not None:
+                return known
+        return self.edge_length(a, b)
+
+    def path_length(self, path: Iterable[str]) -> float:
+        """What a car drives along a path of nodes."""
+        nodes = list(path)
+        prevs = [None, *nodes[:-2]]
+        return sum(
+            self.drive_length(p, a, b) for p, a, b in zip(prevs, nodes, nodes[1:], strict=False)
+        )
+
     def distance_to(self, nid: str, point: tuple[float, float]) -> float:
         node = self.nodes[nid]
         return math.hypot(node.x - point[0], node.y - point[1])
@@ -254,6 +276,11 @@ class Lot:
                 if not wanted - {aisle_id} <= reached:
                     return False
         return True
+
+    def can_lap(self, prev: str | None, cur: str) -> bool:
+        """Whether a new lap (every aisle with spots, once each) can start from this state: not
+        at a dead end, nor where the only ways on lead back through an aisle already driven."""
+        return self.can_complete(prev, cur, frozenset(self.searched_aisles))
 
     @cached_property
     def _completable(self) -> dict[tuple[State, frozenset[int]], bool]:

@@ -2,11 +2,12 @@
 
 The planner's graph is derived from the network with sumolib, keeping SUMO's ids:
 
-- Planner nodes. A lane that carries places (an edge with ``parkingArea`` elements) is one
-  *spot node*, named by its edge id: the car senses all of that edge's places on entering it,
-  which the SUMO backend can do exactly (it decides on entering an edge). SPEC 10 asks for one
-  node per stall position; one node per edge is coarser on long lanes (the car knows all the
-  lane's places at its start), and is what both backends sense alike. Every junction the car can
+- Planner nodes. Every parking place is a *spot node* of its own, named
+  ``<edge>@<parking area>``, at the lane position where SUMO stops a car for it (its area's
+  ``endPos``): the car senses a place as it reaches it, and both backends measure a drive to it
+  alike. A ``parkingArea`` of several places (``roadsideCapacity`` or several ``<space>``) is
+  split into areas of one place each, ``<area>#k`` (:mod:`parksim.sumo.user_net` writes them),
+  so that a car can be sent to the very place its planner chose. Every junction the car can
   decide at is a *junction node* ``:<junction id>``; the entrance edge is the planner's
   ``entrance`` node, as on the grid.
 - Aisles. A maximal chain of parking edges where each one leads only into the next (and the next
@@ -18,9 +19,11 @@ The planner's graph is derived from the network with sumolib, keeping SUMO's ids
   connection leads from the edge the car arrived by to the edge of ``n``; the planner never
   U-turns back to the node it came from (where the network has a turnaround at a dead end, the
   lane back is a different node, so it is driven).
-- Lengths. A move's length is what SUMO drives: the lane lengths plus the junction gaps (the
-  straight line from a lane's end to the next lane's start), so both backends measure a path
-  alike, up to where in its lane the car stops.
+- Lengths. A move's length is what SUMO drives: along the lanes, plus the junction's internal
+  lane between two lanes (SUMO's own, read with the network's internal edges). Out of a
+  junction node the planner does not know which lane led in, so it takes the mean over them;
+  the SUMO backend follows the exact length (:meth:`parksim.sumo.user_net.UserNetMap.
+  move_length`).
 
 Bad networks raise :class:`NetworkError` (an input error: one line, exit code 2).
 """
@@ -60,15 +63,19 @@ class NetworkSpec:
 
 @dataclass(frozen=True)
 class Place:
-    """One parking place: a unit of a ``parkingArea`` on a lane."""
+    """One parking place: a ``parkingArea`` of one place, or one place of a larger one."""
 
-    spot: str  # the planner's spot id: edge + PLACE_MARK + area (+ "#k")
-    area: str  # the SUMO parkingArea id
-    index: int  # which of the area's places (0 for an area of one)
+    spot: str  # the planner's spot (and node) id: edge + PLACE_MARK + area
+    area: str  # the parking area a car is sent to: the user's, or "<area>#k" when split
+    source: str  # the user's parkingArea it belongs to
     lane: str
-    pos: float  # along the lane (startPos)
+    start: float  # its stretch of the lane: [start, pos]
+    pos: float  # where on the lane a car stops for it (SUMO stops at the area's endPos)
     x: float
     y: float
+    split: bool = False  # one of several places of ``source``: its area is written by parksim
+    space: bool = False  # an explicit ``<space>`` (else a roadside place)
+    angle: float | None = None  # of its <space>, if it says
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,9 +85,11 @@ class SumoLot:
     lot: Lot
     spec: NetworkSpec
     places: dict[str, Place] = field(repr=False)  # spot id -> place
-    arrivals: dict[str, str] = field(repr=False)  # edge -> the planner node entering it reaches
     move_edges: dict[tuple[str, str], tuple[str, ...]] = field(repr=False)
+    edge_nodes: dict[str, tuple[tuple[str, float], ...]] = field(repr=False)
+    # edge -> the planner nodes along it, in driving order, with their lane positions
     edge_lengths: dict[str, float] = field(repr=False)  # the edges the car may drive
+    gaps: dict[tuple[str, str], float] = field(repr=False)  # junction lengths between edges
     shapes: dict[str, tuple[tuple[float, float], ...]] = field(repr=False)  # their lane 0
 
     def drive_shape(self, path: Iterable[str]) -> list[tuple[float, float]]:
@@ -103,11 +112,57 @@ def _fail(spec: NetworkSpec, what: str) -> NetworkError:
     return NetworkError(f"{spec.net.name}: {what}")
 
 
+def _lane_pos(value: str | None, default: float, length: float) -> float:
+    """A lane position as SUMO reads it: a negative one counts from the lane's end."""
+    pos = default if value is None else float(value)
+    return min(max(length + pos if pos < 0 else pos, 0.0), length)
+
+
+Unit = tuple[float, float, float, float, bool, float | None]  # start, stop, x, y, space, angle
+
+
+def _units(area, lane) -> list[Unit]:
+    """An area's places as :data:`Unit`: its roadside places, then its spaces.
+
+    A place of several stops at the end of its own stretch of the area: a roadside one at the
+    end of its slot, a ``<space>`` half a slot past the point of the lane nearest it.
+    """
+    import sumolib.geomhelper as gh
+
+    length = lane.getLength()
+    start = _lane_pos(area.startPos, 0.0, length)
+    end = _lane_pos(area.endPos, length, length)
+    shape = lane.getShape()
+    spaces = list(area.space) if area.hasChild("space") else []
+    roadside = int(float(area.roadsideCapacity or 0))
+    n = roadside + len(spaces)
+    if n == 1:  # a single place: SUMO stops at the area's end
+        if spaces:
+            space = spaces[0]
+            angle = float(space.angle) if space.angle is not None else None
+            return [(start, end, float(space.x), float(space.y), True, angle)]
+        x, y = gh.positionAtShapeOffset(shape, (start + end) / 2)
+        return [(start, end, x, y, False, None)]
+    slot = (end - start) / n if n else 0.0
+    units: list[Unit] = []
+    for k in range(roadside):
+        x, y = gh.positionAtShapeOffset(shape, start + (k + 0.5) * slot)
+        units.append((start + k * slot, start + (k + 1) * slot, x, y, False, None))
+    for space in spaces:
+        x, y = float(space.x), float(space.y)
+        along = gh.polygonOffsetWithMinimumDistanceToPoint((x, y), shape, perpendicular=False)
+        stop = min(end, max(along, start) + slot / 2)
+        angle = float(space.angle) if space.angle is not None else None
+        units.append((max(start, stop - slot), stop, x, y, True, angle))
+    return units
+
+
 def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
     """Edge id -> its places, in lane order."""
     import sumolib
 
     by_edge: dict[str, list[Place]] = {}
+    seen: set[str] = set()
     for path in spec.additional:
         if not path.is_file():
             raise _fail(spec, f"additional file {path} does not exist")
@@ -116,31 +171,40 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
         except Exception as err:  # noqa: BLE001 - any parse failure is bad input
             raise _fail(spec, f"cannot read {path.name}: {err}") from None
         for area in areas:
-            lane_id = area.lane
-            if not net.hasEdge(lane_id.rsplit("_", 1)[0]):
+            lane_id = str(area.lane)
+            if not net.hasEdge(lane_id.rsplit("_", 1)[0]) or lane_id.rsplit("_", 1)[-1] == "":
                 raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id}, not in the net")
-            lane = net.getLane(lane_id)
+            try:
+                lane = net.getLane(lane_id)
+            except Exception:  # noqa: BLE001 - sumolib raises several kinds for a bad lane
+                raise _fail(
+                    spec, f"parkingArea {area.id} is on lane {lane_id}, not in the net"
+                ) from None
             edge = lane.getEdge().getID()
-            start = float(area.startPos or 0.0)
-            end = float(area.endPos) if area.endPos is not None else lane.getLength()
-            spaces = list(area.space) if area.hasChild("space") else []
-            units = [(float(s.x), float(s.y)) for s in spaces]
-            roadside = int(float(area.roadsideCapacity or 0))
-            if roadside > 0:
-                step = (end - start) / roadside
-                shape = lane.getShape()
-                import sumolib.geomhelper as gh
-
-                for k in range(roadside):
-                    units.append(gh.positionAtShapeOffset(shape, start + (k + 0.5) * step))
-            for k, (x, y) in enumerate(units):
-                suffix = f"#{k}" if len(units) > 1 else ""
-                spot = f"{edge}{PLACE_MARK}{area.id}{suffix}"
+            if str(area.id) in seen:
+                raise _fail(spec, f"parkingArea {area.id} is defined twice")
+            seen.add(str(area.id))
+            units = _units(area, lane)
+            split = len(units) > 1
+            for k, (start, stop, x, y, space, angle) in enumerate(units):
+                name = f"{area.id}#{k}" if split else str(area.id)
                 by_edge.setdefault(edge, []).append(
-                    Place(spot, area.id, k, lane_id, start, float(x), float(y))
+                    Place(
+                        f"{edge}{PLACE_MARK}{name}",
+                        name,
+                        str(area.id),
+                        lane_id,
+                        start,
+                        stop,
+                        float(x),
+                        float(y),
+                        split,
+                        space,
+                        angle,
+                    )
                 )
     for places in by_edge.values():
-        places.sort(key=lambda p: (p.pos, p.area, p.index))
+        places.sort(key=lambda p: (p.pos, p.area))
     return by_edge
 
 
@@ -164,11 +228,15 @@ def _reachable(start) -> set[str]:
     return seen
 
 
-def _gap(a, b) -> float:
-    """The junction's length between lane ``a``'s end and lane ``b``'s start."""
-    end = a.getLane(0).getShape()[-1]
-    start = b.getLane(0).getShape()[0]
-    return math.dist(end, start)
+def junction_gap(net, a, b) -> float:
+    """What a car drives between lane ``a``'s end and lane ``b``'s start: the junction's
+    internal lane (the shortest, over the lanes that connect them); nothing in a network
+    without internal links, where SUMO moves a car straight from one lane onto the next."""
+    connections = a.getConnections(b)
+    if not connections:
+        return math.dist(a.getLane(0).getShape()[-1], b.getLane(0).getShape()[0])
+    path, length = net.getInternalPath(connections)
+    return 0.0 if path is None else float(length)
 
 
 def _is_uturn(a, b) -> bool:
@@ -182,7 +250,7 @@ def read_sumo_lot(spec: NetworkSpec) -> SumoLot:
     if not spec.net.is_file():
         raise _fail(spec, "the network file does not exist")
     try:
-        net = sumolib.net.readNet(str(spec.net))
+        net = sumolib.net.readNet(str(spec.net), withInternal=True)
     except Exception as err:  # noqa: BLE001 - any parse failure is bad input
         raise _fail(spec, f"cannot read the network: {err}") from None
     for role, edge_id in (("entrance", spec.entrance), ("exit", spec.exit)):
@@ -230,22 +298,22 @@ def read_sumo_lot(spec: NetworkSpec) -> SumoLot:
     return built
 
 
-def _build(spec, net, places, reached, bounds) -> SumoLot:
-    edges = {eid: net.getEdge(eid) for eid in sorted(reached)}
-    parking = [eid for eid in edges if eid in places]
+def _chains(edges: dict, parking: list[str], places: dict) -> tuple[list[list[str]], dict]:
+    """The aisles' edges (see the module's docstring), and each edge's successors."""
 
     def succ(eid: str) -> list[str]:
         e = edges[eid]
         return [n.getID() for n in _successors(e) if n.getID() in edges and not _is_uturn(e, n)]
 
+    after = {eid: succ(eid) for eid in edges}
     preds: dict[str, list[str]] = {eid: [] for eid in edges}
-    for eid in edges:
-        for n in succ(eid):
+    for eid, ahead in after.items():
+        for n in ahead:
             preds[n].append(eid)
     # chains of parking edges: each leads only into the next, which only it enters
     follows: dict[str, str] = {}
     for eid in parking:
-        ahead = succ(eid)
+        ahead = after[eid]
         if len(ahead) == 1 and ahead[0] in places and preds[ahead[0]] == [eid] and ahead[0] != eid:
             follows[eid] = ahead[0]
     heads = [e for e in parking if e not in set(follows.values())]
@@ -264,6 +332,19 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
                 chain.append(follows[chain[-1]])
             chains.append(chain)
             chained |= set(chain)
+    return chains, preds
+
+
+def _build(spec, net, places, reached, bounds) -> SumoLot:
+    edges = {eid: net.getEdge(eid) for eid in sorted(reached)}
+    parking = [eid for eid in edges if eid in places]
+    chains, preds = _chains(edges, parking, places)
+    gaps = {  # every connection, the turnarounds too (the planner's U-turn rule is its own)
+        (eid, n.getID()): junction_gap(net, e, n)
+        for eid, e in edges.items()
+        for n in _successors(e)
+        if n.getID() in edges
+    }
 
     def jnode(junction) -> str:
         return junction_node(junction.getID())
@@ -275,7 +356,7 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
     nodes: dict[str, Node] = {}
     lengths: dict[tuple[str, str], float] = {}
     move_edges: dict[tuple[str, str], tuple[str, ...]] = {}
-    arrivals: dict[str, str] = {spec.entrance: ENTRANCE}
+    edge_nodes: dict[str, list[tuple[str, float]]] = {}
     arrived_by: dict[tuple[str, str], str] = {}  # (prev node, node) -> the edge that arrives
 
     def add_junction(junction) -> str:
@@ -295,52 +376,53 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
 
     def gap_into(eid: str) -> float:
         """The junction's length before ``eid``: the mean over the edges leading into it."""
-        e = edges[eid]
-        into = [edges[p] for p in preds[eid]] or [e]
-        return sum(_gap(p, e) for p in into) / len(into)
+        into = [gaps[(p, eid)] for p in preds[eid] if (p, eid) in gaps]
+        return sum(into) / len(into) if into else 0.0
 
     aisles: list[Aisle] = []
     for k, chain in enumerate(chains, start=1):
         first, last = edges[chain[0]], edges[chain[-1]]
         start, end = add_junction(first.getFromNode()), add_junction(last.getToNode())
+        # the walk: (node, its edge, its position there)
+        walk: list[tuple[str, str, float]] = [(start, "", 0.0)]
         for eid in chain:
-            spots = places[eid]
-            cx = sum(p.x for p in spots) / len(spots)
-            cy = sum(p.y for p in spots) / len(spots)
-            sides = tuple(p.spot[len(eid) :] for p in spots)
-            nodes[eid] = Node(eid, cx, cy, "spot", sides, aisle=k)
-            arrivals[eid] = eid
-        walk = [start, *chain, end]
-        for a, b in zip(walk, walk[1:], strict=False):
+            for place in places[eid]:
+                nodes[place.spot] = Node(place.spot, place.x, place.y, "spot", ("",), aisle=k)
+                walk.append((place.spot, eid, place.pos))
+                edge_nodes.setdefault(eid, []).append((place.spot, place.pos))
+        walk.append((end, chain[-1], edges[chain[-1]].getLength()))
+        edge_nodes[chain[-1]].append((end, edges[chain[-1]].getLength()))
+        for (a, ea, pa), (b, eb, pb) in zip(walk, walk[1:], strict=False):
             connections.append((a, b))
-            if b == end:
-                lengths[(a, b)] = edges[a].getLength()
+            if a == start:
+                lengths[(a, b)] = gap_into(eb) + pb
+                move_edges[(a, b)] = (eb,)
+            elif ea == eb:
+                lengths[(a, b)] = pb - pa
                 move_edges[(a, b)] = ()
-                arrived_by[(a, b)] = a
-            elif a == start:
-                lengths[(a, b)] = gap_into(b)
-                move_edges[(a, b)] = (b,)
-            else:
-                lengths[(a, b)] = edges[a].getLength() + _gap(edges[a], edges[b])
-                move_edges[(a, b)] = (b,)
-        aisles.append(Aisle(k, tuple(chain), (start, end), two_way=False, name=chain[0]))
+            else:  # into the chain's next edge (every edge of a chain has places)
+                lengths[(a, b)] = edges[ea].getLength() - pa + gaps[(ea, eb)] + pb
+                move_edges[(a, b)] = (eb,)
+            if b == end:
+                arrived_by[(a, b)] = eb
+        spots = tuple(n for n, _, _ in walk[1:-1])
+        aisles.append(Aisle(k, spots, (start, end), two_way=False, name=chain[0]))
     # edges without places: one move each between the junctions at their ends
     for eid, e in edges.items():
-        if eid in places or eid == spec.entrance or e.getFromNode() == e.getToNode():
+        if eid in places or e.getFromNode() == e.getToNode():
             continue
         a, b = add_junction(e.getFromNode()), add_junction(e.getToNode())
+        edge_nodes[eid] = [(b, e.getLength())]  # driven by SUMO's choice, if not by the planner's
+        if eid == spec.entrance:
+            continue
         length = gap_into(eid) + e.getLength()
         if (a, b) in move_edges and lengths[(a, b)] <= length:
-            continue  # a parallel, longer edge: driven never by choice
+            continue  # a parallel, longer edge: driven never by the planner's choice
         if (a, b) not in move_edges:
             connections.append((a, b))
-        old = move_edges.get((a, b))
-        if old:
-            arrivals.pop(old[0], None)
         lengths[(a, b)] = length
         move_edges[(a, b)] = (eid,)
         arrived_by[(a, b)] = eid
-        arrivals[eid] = b
     # turns the network does not connect
     outgoing: dict[str, list[str]] = {}
     for a, b in connections:
@@ -352,6 +434,15 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
             out = move_edges[(cur, nxt)]
             if out and out[0] not in allowed:
                 forbidden.add((prev, cur, nxt))
+    # out of a junction, the planner's length takes the mean junction gap: the exact one per way in
+    turn_lengths: dict[tuple[str | None, str, str], float] = {}
+    for (prev, cur), in_edge in arrived_by.items():
+        for nxt in outgoing.get(cur, ()):
+            out = move_edges[(cur, nxt)]
+            if out and (in_edge, out[0]) in gaps and (prev, cur, nxt) not in forbidden:
+                exact = lengths[(cur, nxt)] - gap_into(out[0]) + gaps[(in_edge, out[0])]
+                if abs(exact - lengths[(cur, nxt)]) > 1e-9:
+                    turn_lengths[(prev, cur, nxt)] = exact
     all_places = {p.spot: p for ps in places.values() for p in ps}
     lot = make_lot(
         nodes.values(),
@@ -362,16 +453,18 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
         door=(float(spec.door[0]), float(spec.door[1])),
         forbidden_turns=frozenset(forbidden),
         lengths=lengths,
+        turn_lengths=turn_lengths,
         layout=spec,
-        id_hint=f"{spec.entrance}, the network's edge ids and :junction ids",
+        id_hint=f"{spec.entrance}, <edge>@<parking area> and :junction ids",
     )
     return SumoLot(
         lot=lot,
         spec=spec,
         places=all_places,
-        arrivals=arrivals,
         move_edges=move_edges,
+        edge_nodes={eid: tuple(v) for eid, v in edge_nodes.items()},
         edge_lengths={eid: e.getLength() for eid, e in edges.items()},
+        gaps=gaps,
         shapes={
             eid: tuple((float(x), float(y)) for x, y, *_ in e.getLane(0).getShape())
             for eid, e in edges.items()

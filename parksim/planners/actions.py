@@ -44,7 +44,8 @@ def vehicle_actions(lot: Lot, knowledge: Knowledge) -> list[tuple[str, ...]]:
     """
     here, prev = knowledge.here, knowledge.prev
     unexplored = knowledge.unvisited_aisles(lot)
-    frontier = deque([((prev, here) if prev else (here,), unexplored)])
+    start: tuple[str, ...] = (prev, here) if prev else (here,)
+    frontier: deque[tuple[tuple[str, ...], frozenset[int]]] = deque([(start, unexplored)])
     done: list[tuple[str, ...]] = []
     while frontier:
         walk, todo = frontier.popleft()

@@ -6,11 +6,10 @@ gets nothing else from SUMO. The agent then books the stop (``setParkingAreaStop
 beside the node) or extends the route to the next node. A target taken before it gets there
 leads to a new decision at once (a *replan*), never to a car waiting in the aisle.
 
-Arriving: on a generated grid (``netmap.positional``) the nodes are positions along the aisle
-and connector edges, and every move is exactly the graph's length, so the node the car heads
+Arriving: the nodes are positions along the SUMO edges (a stall, a place, the junction at an
+edge's end) and the netmap knows what SUMO drives between two of them, so the node the car heads
 for is at a known odometer reading; it arrives there :func:`~parksim.sumo.controller.
-decision_lead` metres early, enough to brake for a stall there even after one more step. On a
-network read from a user's files each node is entered with an edge of its own.
+decision_lead` metres early, enough to brake for a stall there even after one more step.
 
 The ``sumo-reroute`` agent instead leaves its vehicle to SUMO's own ``parkingAreaReroute``, and
 is measured by the same rules (:class:`~parksim.episodes.search.SearchLog`): a cycle per node
@@ -89,8 +88,8 @@ class SumoAgent:
         self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
         self.last_edge = self.netmap.entrance_edge
         self.node_edge = self.netmap.entrance_edge  # the edge that holds the node it is at
-        self.node_at = 0.0  # the odometer at that node (positional nets)
-        self.expected_at = math.inf  # the odometer at the node it heads for (positional nets)
+        self.node_at = 0.0  # the odometer at that node
+        self.expected_at = math.inf  # the odometer at the node it heads for
         self.log.co2_g = self.log.fuel_g = 0.0  # nothing emitted in the lot until it drives
 
     @property
@@ -314,24 +313,13 @@ class PlannerAgent(SumoAgent):
                 continue
             if decision.next is not None:
                 ahead = self.netmap.move_edges(knowledge.here, decision.next)
-                if self.netmap.positional:
-                    self._plan_move(knowledge.here, decision.next, ahead)
-                    self.knowledge, self.expected = knowledge, decision.next
-                    return
-                if not ahead:  # the next node is the end of this edge: decide there at once
-                    if not log.entered(decision.next):
-                        self.knowledge, self.expected = knowledge, None
-                        self.finish_timeout(world.now() - self.start_time)
-                        return
-                    knowledge = self.arrive(knowledge, decision.next, world.now() - self.start_time)
-                    unbookable.clear()
-                    continue
-                self.api.vehicle.setRoute(self.vehicle, [edge, *ahead])
+                self._plan_move(knowledge.here, decision.next, ahead)
                 self.knowledge, self.expected = knowledge, decision.next
                 return
-            # the lap is complete without parking; in a frozen lot, or at a dead end (the far
-            # end of a one-row lot: no U-turn, as on the graph), the search ends there
-            if world.frozen or not self.lot.next_nodes(knowledge.prev, knowledge.here):
+            # the lap is complete without parking; in a frozen lot, or where no new lap can
+            # start (a dead end: the far end of a one-row lot, no U-turn; or only ways back
+            # through an aisle already driven), the search ends there, as on the graph
+            if world.frozen or not self.lot.can_lap(knowledge.prev, knowledge.here):
                 self.knowledge, self.expected = knowledge, None
                 log.finish(
                     "no_spot",
@@ -352,15 +340,16 @@ class PlannerAgent(SumoAgent):
         )
 
     def _plan_move(self, here: str, nxt: str, ahead: list[str]) -> None:
-        """Extend the route by the edges to ``nxt`` (none along an aisle) and note the odometer
-        at which the vehicle is there: the move's length on from here."""
+        """Extend the route by the edges to ``nxt`` (none along an edge) and note the odometer
+        at which the vehicle is there: what SUMO drives from here."""
+        edge = self.node_edge
         if ahead:
             veh, vid = self.api.vehicle, self.vehicle
             route = veh.getRoute(vid)
             index = max(veh.getRouteIndex(vid), 0)
             veh.setRoute(vid, [*route[index:], *ahead])
             self.node_edge = ahead[-1]
-        self.expected_at = self.node_at + self.netmap.length(here, nxt)
+        self.expected_at = self.node_at + self.netmap.move_length(here, nxt, edge, ahead)
 
     def _follow_positions(self, elapsed: float) -> None:
         """Arrive at every node the odometer has come within the decision lead of."""
@@ -402,7 +391,7 @@ class PlannerAgent(SumoAgent):
                 self.knowledge = knowledge.with_counter(
                     self.read_counter(knowledge, now - self.start_time)
                 )
-                self.decide(self.node_edge if self.netmap.positional else self.last_edge)
+                self.decide(self.node_edge)
                 return
         elapsed = now - self.start_time
         if log.out_of_time(elapsed):
@@ -411,23 +400,7 @@ class PlannerAgent(SumoAgent):
         if log.out_of_patience(now):
             log.finish("no_spot", elapsed, self.driven())
             return
-        if self.netmap.positional:
-            self._follow_positions(elapsed)
-            return
-        edge = veh.getRoadID(vid)
-        if edge == self.last_edge or edge.startswith(":"):
-            return
-        self.last_edge = edge
-        node = self.netmap.node_of_edge(edge)
-        if node is None:
-            return
-        if node != self.expected:
-            raise RuntimeError(f"{vid} arrived at {node}, expected {self.expected}")
-        if not log.entered(node):  # a decision is due here, and none is left
-            self.finish_timeout(elapsed)
-            return
-        self.knowledge = self.arrive(self.knowledge, node, elapsed)
-        self.decide(edge)
+        self._follow_positions(elapsed)
 
     def book(self, node: str, edge: str) -> bool:
         """Book a stop at a free spot of ``node`` beside ``edge`` that no other searcher has
@@ -492,20 +465,11 @@ class RerouteAgent(SumoAgent):
         self.log.cycles += 1  # the entrance
         self.decision_hook(self.knowledge)
         self.reroutes = 0
-        self._passed_on_edge = 0  # nodes of the current edge passed (positional nets)
+        self._passed_on_edge = 0  # nodes of the current edge passed
 
     def _reached(self, edge: str) -> list[str]:
-        """The nodes reached since the last step: on a positional net, those of the edges left
-        and of this one that the vehicle's front has passed; else the node of an edge entered
-        (with the junctions passed on the way)."""
-        if not self.netmap.positional:
-            if edge == self.last_edge:
-                return []
-            self.last_edge = edge
-            node = self.netmap.node_of_edge(edge)
-            if node is None:
-                return []
-            return [*self.netmap.passed(self.log.path[-1], node), node]
+        """The nodes reached since the last step: those of the edges left and of this one that
+        the vehicle's front has passed."""
         reached: list[str] = []
         if edge != self.last_edge:
             left = self.netmap.edge_nodes(self.last_edge)[self._passed_on_edge :]

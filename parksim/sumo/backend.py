@@ -67,7 +67,6 @@ def network_of(scenario: Scenario) -> tuple[NetMap | UserNetMap, Any]:
         from parksim.scenario.model import sumo_lot_for
 
         netmap = UserNetMap(sumo_lot_for(scenario.network))
-        netmap.check_runnable()
         return netmap, user_net_files(netmap)
     return NetMap(scenario.lot()), net_for(scenario)
 
@@ -88,7 +87,7 @@ class SumoWorld:
         self.door_xy = door_xy
         self.emission_class = emission_class or scenario.episode.emission_class
         self.step_length = api.simulation.getDeltaT()
-        # how far ahead of a node a searching vehicle decides there (positional nets)
+        # how far ahead of a node a searching vehicle decides there
         self.lead = decision_lead(scenario.episode.speed_mps, self.step_length)
         self.lot = netmap.lot
         self.errors = sumo_errors(api)

@@ -27,15 +27,13 @@ class SumoUnavailable(InputError):
 
 
 def step_length(scenario: Scenario, netmap: NetMap | UserNetMap) -> float:
-    """The scenario's step. On a user's network, where the ego decides on entering an edge, it
-    is halved until the shortest such edge is at least 2 x speed x step long, so that the ego
-    can never skip a whole edge between two steps (SUMO_NOTES gotcha 2); a generated grid needs
-    none of that (the ego follows its odometer, :func:`decision_lead`)."""
+    """The scenario's step, halved on a user's network until its shortest edge with planner
+    nodes is at least 2 x speed x step long: SUMO may skip a shorter edge between two steps
+    (SUMO_NOTES gotcha 2), and the ``sumo-reroute`` car senses the places of the edges it is
+    seen on. A generated grid needs none of that (its aisles are whole edges)."""
     dt = scenario.traffic.step_length
     speed = scenario.episode.speed_mps
-    if netmap.positional:
-        return dt
-    while 2 * speed * dt > netmap.segment_length + 1e-9 and dt > 0.01:
+    while 2 * speed * dt > netmap.shortest_edge + 1e-9 and dt > 0.01:
         dt /= 2
     return dt
 

@@ -1,37 +1,38 @@
 """The SUMO side of a lot read from a user's network (:mod:`parksim.lot.sumo_net`).
 
 :class:`UserNetMap` answers what :class:`~parksim.sumo.netgen.NetMap` answers for a generated
-grid (planner node <-> SUMO edge, places <-> parking areas, entrance and exit edges), from the
-reader's :class:`~parksim.lot.sumo_net.SumoLot`: a spot node is its edge, a junction node is
-reached on entering the edge without places that leads to it, or at once at the end of a
-parking edge (an empty move: the decision there is taken while still on that edge).
+grid (planner node <-> SUMO edge and lane position, places <-> parking areas, entrance and exit
+edges), from the reader's :class:`~parksim.lot.sumo_net.SumoLot`. As on the grid, the planner's
+nodes are positions along the edges (a place where SUMO stops a car for it, a junction at the
+end of the lane that leads to it), and the searching car arrives at a node by its odometer.
 
-:func:`user_net_files` names the user's files as they are; the rerouter of the
-``sumo-reroute`` baseline, which names the user's parking areas, is generated into a cache
-folder of its own, never beside the user's files.
+:func:`user_net_files` names the user's files as they are, except where a ``parkingArea``
+holds several places: that file is rewritten with the area split into areas of one place each
+(``<area>#k``), so that a car can be sent to one place. The rewritten files and the rerouter of
+the ``sumo-reroute`` baseline (which names the areas) are generated into a cache folder of
+their own, never beside the user's files.
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
 import tempfile
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from parksim.errors import InputError
 from parksim.lot import Lot, Spot
-from parksim.lot.sumo_net import SumoLot
+from parksim.lot.sumo_net import Place, SumoLot
 
 
 @dataclass(frozen=True, eq=False)
 class UserNetMap:
-    """Graph <-> SUMO ids of a lot read from a SUMO network."""
+    """Graph <-> SUMO ids and lane positions of a lot read from a SUMO network."""
 
     source: SumoLot
     twins = False  # one parking area per place (no twin areas to mirror)
-    positional = False  # each planner node is entered with an edge of its own
 
     @property
     def lot(self) -> Lot:
@@ -50,14 +51,46 @@ class UserNetMap:
         return (self.source.spec.exit,)
 
     @cached_property
-    def segment_length(self) -> float:
-        """The shortest edge the searching car decides on (SUMO_NOTES gotcha 2)."""
+    def shortest_edge(self) -> float:
+        """The shortest edge with planner nodes: SUMO may skip an edge shorter than a step's
+        drive (SUMO_NOTES gotcha 2), and ``sumo-reroute``'s car senses by the edges it is on."""
         lengths = self.source.edge_lengths
-        return min(lengths[e] for e in self.source.arrivals if e != self.entrance_edge)
+        return min(lengths[e] for e in self.source.edge_nodes)
 
     def to_sumo(self, point: tuple[float, float]) -> tuple[float, float]:
         """Lot coordinates are the network's own."""
         return (float(point[0]), float(point[1]))
+
+    # --- positions --------------------------------------------------------------------
+    def edge_nodes(self, edge: str) -> tuple[tuple[str, float], ...]:
+        """The planner nodes along ``edge`` in driving order, with their lane positions."""
+        return self.source.edge_nodes.get(edge, ())
+
+    def position(self, nid: str, edge: str) -> float:
+        """The lane position of a planner node on ``edge`` (the entrance: its edge's end)."""
+        if nid == self.lot.entrance.id and edge == self.entrance_edge:
+            return self.source.edge_lengths[edge]
+        for node, pos in self.edge_nodes(edge):
+            if node == nid:
+                return pos
+        raise KeyError(f"{nid} is not on {edge}")
+
+    def move_length(self, here: str, nxt: str, edge: str, ahead: list[str]) -> float:
+        """What SUMO drives from ``here`` on ``edge`` through the edges ``ahead`` to ``nxt``:
+        exact, with the internal lane of each junction crossed (the planner's length of the
+        move takes the mean over the lanes leading in)."""
+        if not ahead:
+            return self.position(nxt, edge) - self.position(here, edge)
+        lengths, gaps = self.source.edge_lengths, self.source.gaps
+        run = lengths[edge] - self.position(here, edge)
+        for before, after in zip([edge, *ahead], ahead, strict=False):
+            run += gaps[(before, after)]
+        run += sum(lengths[e] for e in ahead[:-1])
+        return run + self.position(nxt, ahead[-1])
+
+    def move_edges(self, prev: str, nid: str) -> list[str]:
+        """SUMO edges to drive after the one holding ``prev`` to arrive at ``nid``."""
+        return list(self.source.move_edges[(prev, nid)])
 
     # --- ids --------------------------------------------------------------------------
     @cached_property
@@ -70,20 +103,6 @@ class UserNetMap:
     def spot_xy(self, spot_id: str) -> tuple[float, float]:
         place = self.source.places[spot_id]
         return (place.x, place.y)
-
-    def node_of_edge(self, edge: str) -> str | None:
-        return self.source.arrivals.get(edge)
-
-    def move_edges(self, prev: str, nid: str) -> list[str]:
-        return list(self.source.move_edges[(prev, nid)])
-
-    def passed(self, prev: str, nid: str) -> tuple[str, ...]:
-        """Junction nodes passed between ``prev`` and ``nid`` without an edge of their own
-        (the end of a parking edge): what a car SUMO routes, not the planner, drives through."""
-        for mid in self.lot.neighbors.get(prev, ()):
-            if self.source.move_edges.get((prev, mid)) == () and nid in self.lot.neighbors[mid]:
-                return (mid,)
-        return ()
 
     def areas_of_spot(self, spot_id: str) -> tuple[str, ...]:
         return (self.source.places[spot_id].area,)
@@ -102,7 +121,7 @@ class UserNetMap:
         return self.source.places[self._spot_of_area[area]].lane
 
     def area_position(self, area: str) -> float:
-        """Where the area begins on its lane."""
+        """Where on its lane a car stops in the area."""
         return self.source.places[self._spot_of_area[area]].pos
 
     @cached_property
@@ -111,22 +130,14 @@ class UserNetMap:
 
     @cached_property
     def node_edges(self) -> tuple[str, ...]:
-        """Every edge that arrives at a planner node (where the rerouter acts)."""
-        return tuple(sorted(self.source.arrivals))
-
-    def check_runnable(self) -> None:
-        """The SUMO backend tells places apart by their parking areas: one place per area."""
-        shared = [p for p in self.source.places.values() if p.index > 0]
-        if shared:
-            raise InputError(
-                f"{self.source.spec.net.name}: parkingArea {shared[0].area} holds more than one"
-                " place; the SUMO backend needs one place per parkingArea (one <space> each)"
-            )
+        """Every edge that holds a planner node (where the rerouter acts)."""
+        return tuple(sorted(self.source.edge_nodes))
 
 
 @dataclass(frozen=True)
 class UserNetFiles:
-    """The user's network files, and a generated rerouter for ``sumo-reroute``."""
+    """The user's network files (rewritten where areas are split), and a generated rerouter
+    for ``sumo-reroute``."""
 
     net: Path
     additional: str  # comma-separated, as SUMO's ``-a`` takes them
@@ -146,16 +157,76 @@ def _rerouter_xml(netmap: UserNetMap) -> str:
     return "\n".join(lines) + "\n"
 
 
-def user_net_files(netmap: UserNetMap) -> UserNetFiles:
-    """The user's files, with the rerouter written (once) into a cache folder keyed by it."""
-    spec = netmap.source.spec
-    text = _rerouter_xml(netmap)
+def _split_areas(path: Path, places: list[Place]) -> str:
+    """The additional file at ``path`` with each area of several places split into areas of
+    one place each (its attributes kept, its stretch of the lane and its own ``<space>``)."""
+    import xml.etree.ElementTree as ET
+
+    tree = ET.parse(path)
+    root = tree.getroot()
+    by_source: dict[str, list[Place]] = {}
+    for place in places:
+        by_source.setdefault(place.source, []).append(place)
+    for index, element in reversed(list(enumerate(root))):
+        if element.tag != "parkingArea" or element.get("id") not in by_source:
+            continue
+        root.remove(element)
+        ordered = sorted(
+            by_source[element.get("id", "")], key=lambda p: int(p.area.rsplit("#", 1)[1])
+        )
+        for offset, place in enumerate(ordered):
+            one = ET.Element("parkingArea", dict(element.attrib))
+            one.set("id", place.area)
+            one.set("startPos", f"{place.start:.3f}")
+            one.set("endPos", f"{place.pos:.3f}")
+            if not place.space:
+                one.set("roadsideCapacity", "1")
+            else:
+                one.set("roadsideCapacity", "0")
+                space = ET.SubElement(one, "space", {"x": f"{place.x:.3f}", "y": f"{place.y:.3f}"})
+                if place.angle is not None:
+                    space.set("angle", f"{place.angle:g}")
+            for child in element:
+                if child.tag != "space":
+                    one.append(child)
+            one.tail = element.tail
+            root.insert(index + offset, one)
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _cached(folder: Path, name: str, text: str) -> Path:
+    """Write ``text`` once into ``folder`` under a name keyed by it (atomic: a concurrent
+    writer writes the same text)."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:16]
-    folder = Path(tempfile.gettempdir()) / "parksim-rerouters"
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{digest}.rerouter.add.xml"
+    path = folder / f"{digest}.{name}"
     if not path.is_file():
-        staging = folder / f".{digest}.{id(netmap)}.tmp"
+        staging = folder / f".{digest}.{os.getpid()}.tmp"
         staging.write_text(text, encoding="utf-8")
-        staging.replace(path)  # atomic: a concurrent writer writes the same text
-    return UserNetFiles(spec.net, ",".join(str(a) for a in spec.additional), path)
+        staging.replace(path)
+    return path
+
+
+def user_net_files(netmap: UserNetMap) -> UserNetFiles:
+    """The user's files (those with areas to split rewritten into a cache folder), and the
+    rerouter, written there too."""
+    spec = netmap.source.spec
+    folder = Path(tempfile.gettempdir()) / "parksim-user-nets"
+    folder.mkdir(parents=True, exist_ok=True)
+    split = [p for p in netmap.source.places.values() if p.split]
+    additional = []
+    for path in spec.additional:
+        names = _areas_in(path)
+        mine = [p for p in split if p.source in names]
+        if mine:
+            text = _split_areas(path, mine)
+            additional.append(_cached(folder, path.name, text))
+        else:
+            additional.append(path)
+    rerouter = _cached(folder, "rerouter.add.xml", _rerouter_xml(netmap))
+    return UserNetFiles(spec.net, ",".join(str(a) for a in additional), rerouter)
+
+
+def _areas_in(path: Path) -> set[str]:
+    import sumolib
+
+    return {str(a.id) for a in sumolib.xml.parse(str(path), "parkingArea")}

@@ -1,5 +1,6 @@
 """Small SUMO lots drawn by hand: plain nodes and edges through netconvert, parking areas placed
-on the converted lanes (one place per area, an explicit ``<space>`` beside the lane).
+on the converted lanes (by default one place per area, an explicit ``<space>`` beside the lane;
+or one area of several places per lane).
 
 Each lot is a dict: ``nodes`` {id: (x, y)}, ``edges`` [(id, from, to)], ``parking`` {edge id:
 number of places}, and ``entrance``, ``exit``, ``door``.
@@ -121,13 +122,21 @@ def _plain(lot: dict, folder: Path, name: str) -> tuple[Path, Path]:
     return nod, edg
 
 
-def _areas(lot: dict, net_file: Path) -> str:
+def _areas(lot: dict, net_file: Path, areas: str = "single") -> str:
+    """One area per place (``single``), or one per edge holding all its places as ``<space>``s
+    (``spaces``) or as ``roadsideCapacity`` (``roadside``)."""
     net = sumolib.net.readNet(str(net_file))
     lines = ["<additional>"]
     for edge_id, count in lot["parking"].items():
         lane = net.getEdge(edge_id).getLane(0)
         shape, length = lane.getShape(), lane.getLength()
         step = min(PLACE_STEP, length / (count + 1))
+        head = f'  <parkingArea id="pa_{edge_id}" lane="{lane.getID()}" startPos="0"'
+        if areas == "roadside":
+            lines.append(f'{head} endPos="{count * step:.2f}" roadsideCapacity="{count}"/>')
+            continue
+        if areas == "spaces":
+            lines.append(f'{head} endPos="{count * step:.2f}" roadsideCapacity="0">')
         for k in range(count):
             pos = (k + 0.5) * step
             x, y = gh.positionAtShapeOffset(shape, pos)
@@ -135,17 +144,23 @@ def _areas(lot: dict, net_file: Path) -> str:
             heading = math.atan2(ay - y, ax - x)
             sx = x + PLACE_OFFSET * math.sin(heading)  # to the right of the driving direction
             sy = y - PLACE_OFFSET * math.cos(heading)
+            if areas == "spaces":
+                lines.append(f'    <space x="{sx:.2f}" y="{sy:.2f}"/>')
+                continue
             lines.append(
                 f'  <parkingArea id="pa_{edge_id}_{k}" lane="{lane.getID()}"'
                 f' startPos="{k * step:.2f}" endPos="{(k + 1) * step:.2f}" roadsideCapacity="0">'
                 f'<space x="{sx:.2f}" y="{sy:.2f}"/></parkingArea>'
             )
+        if areas == "spaces":
+            lines.append("  </parkingArea>")
     lines.append("</additional>")
     return "\n".join(lines) + "\n"
 
 
-def build(name: str, folder: Path, lot: dict | None = None) -> NetworkSpec:
-    """Write the lot's net and parking areas into ``folder``; the network spec naming them."""
+def build(name: str, folder: Path, lot: dict | None = None, areas: str = "single") -> NetworkSpec:
+    """Write the lot's net and parking areas into ``folder``; the network spec naming them
+    (``areas``: how places are grouped into parking areas, see :func:`_areas`)."""
     lot = LOTS[name] if lot is None else lot
     folder.mkdir(parents=True, exist_ok=True)
     nod, edg = _plain(lot, folder, name)
@@ -170,5 +185,5 @@ def build(name: str, folder: Path, lot: dict | None = None) -> NetworkSpec:
         capture_output=True,
     )
     add_file = folder / f"{name}.add.xml"
-    add_file.write_text(_areas(lot, net_file))
+    add_file.write_text(_areas(lot, net_file, areas))
     return spec_of(net_file, [add_file], lot["entrance"], lot["exit"], lot["door"])

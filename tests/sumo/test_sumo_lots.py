@@ -67,18 +67,31 @@ def test_the_reader_keeps_sumo_ids_and_the_network_rules(specs):
     assert ":m1" not in lot.next_nodes(":m1", ":m2")
 
 
-def test_lengths_are_the_lanes(specs):
+def test_places_are_nodes_where_sumo_stops_and_lengths_are_the_lanes(specs):
     import sumolib
 
     sl = read_sumo_lot(specs["l_lot"])
-    net = sumolib.net.readNet(str(specs["l_lot"].net))
+    net = sumolib.net.readNet(str(specs["l_lot"].net), withInternal=True)
     lot = sl.lot
-    # the two arms meet at a corner with no other way: one aisle of two lanes
-    assert [a.nodes for a in lot.aisles if a.ends[0] == ":a"] == [("south", "east")]
-    assert lot.edge_length("east", ":t") == pytest.approx(net.getEdge("east").getLength())
-    corner = net.getEdge("south").getLength() + lot.edge_length("south", "east")
-    assert lot.edge_length("south", "east") > net.getEdge("south").getLength()
+    # the two arms meet at a corner with no other way: one aisle of two lanes, a node per place
+    (aisle,) = [a for a in lot.aisles if a.ends[0] == ":a"]
+    assert [n.split("@")[0] for n in aisle.nodes] == ["south"] * 6 + ["east"] * 5
+    # each place's node is where SUMO stops a car for it: its area's endPos
+    (add,) = specs["l_lot"].additional
+    ends = {a.id: float(a.endPos) for a in sumolib.xml.parse(str(add), "parkingArea")}
+    assert all(sl.places[n].pos == pytest.approx(ends[sl.places[n].area]) for n in aisle.nodes)
+    # along the aisle the moves add up to its lanes and the junction's internal lane between
+    south, east = net.getEdge("south"), net.getEdge("east")
+    _, corner = net.getInternalPath(south.getConnections(east))
+    span = aisle.span(0)
+    along = sum(lot.edge_length(a, b) for a, b in zip(span[1:], span[2:], strict=False))
+    first = sl.places[aisle.nodes[0]].pos
     assert corner > 0
+    assert along == pytest.approx(south.getLength() - first + corner + east.getLength())
+    # back at the gate junction from the lane back, no lap can start (no turn into south
+    # there): a car that drove a whole lap without parking gives up there instead of looping
+    back = [a for a in lot.aisles if a.ends[1] == ":a"][0].nodes[-1]
+    assert lot.can_lap(ENTRANCE, ":a") and not lot.can_lap(back, ":a")
 
 
 @pytest.mark.parametrize(
@@ -119,6 +132,8 @@ def test_frozen_sumo_parks_where_the_graph_parks(specs, lot_name, seed):
         assert sumo.parked_node == graph.parked_node, strategy
         assert sumo.path == graph.path, strategy
         assert sumo.cost == pytest.approx(graph.cost)
+        # the same path is the same drive: SUMO stops within centimetres of the place's node
+        assert sumo.drive_m == pytest.approx(graph.drive_m, abs=0.05), strategy
 
 
 def test_the_imported_osm_lot_runs_alike_on_both_backends(osm_spec):
@@ -129,6 +144,7 @@ def test_the_imported_osm_lot_runs_alike_on_both_backends(osm_spec):
             sumo = run_episode(scenario, strategy, seed, "sumo", traffic=False)
             assert sumo.error == ""
             assert (sumo.parked_node, sumo.path) == (graph.parked_node, graph.path), strategy
+            assert sumo.drive_m == pytest.approx(graph.drive_m, abs=0.05), strategy
         reroute = run_episode(scenario, "sumo-reroute", seed, "sumo", traffic=False)
         assert reroute.error == "" and reroute.outcome == "parked"
 
@@ -184,3 +200,39 @@ def test_a_scenario_with_a_layout_and_a_network_is_refused(tmp_path, specs, caps
     path.write_text(path.read_text() + "[layout]\nrows = 2\ncolumns = 4\n")
     assert main(["run", str(path)]) == 2
     assert "either a [layout] or a [network]" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("areas", ["spaces", "roadside"])
+def test_areas_of_several_places_are_split_and_run_alike(tmp_path, areas):
+    """One parkingArea per lane, its places as <space>s or roadsideCapacity: a place each in the
+    planner, an area each in SUMO (written into a cache, the user's files untouched)."""
+    import sumolib
+
+    from parksim.sumo.backend import network_of
+
+    spec = handmade.build("l_lot", tmp_path / "lot", areas=areas)
+    before = {p.name: p.read_bytes() for p in (tmp_path / "lot").iterdir()}
+    scenario = on(spec)
+    lot = scenario.lot()
+    assert lot.n_spots == sum(handmade.L_LOT["parking"].values())
+    assert {s.id.rsplit("#", 1)[0] for s in lot.spots} == {
+        f"{e}@pa_{e}" for e in handmade.L_LOT["parking"]
+    }
+    netmap, files = network_of(scenario)
+    (written,) = [Path(a) for a in files.additional.split(",")]
+    assert written.parent != spec.additional[0].parent
+    split = {a.id: a for a in sumolib.xml.parse(str(written), "parkingArea")}
+    assert sorted(split) == sorted(netmap.all_areas)
+    assert all(int(float(a.roadsideCapacity)) + len(a.space or []) == 1 for a in split.values())
+    for seed in (0, 1, 2):
+        for strategy in ("guarded", "expected", "oracle"):
+            graph = run_episode(scenario, strategy, seed, "graph")
+            sumo = run_episode(scenario, strategy, seed, "sumo", traffic=False)
+            assert sumo.error == "" and graph.outcome == sumo.outcome == "parked"
+            assert (sumo.parked_spot, sumo.path) == (graph.parked_spot, graph.path), strategy
+            assert sumo.drive_m == pytest.approx(graph.drive_m, abs=0.05), strategy
+        busy = run_episode(scenario, "guarded", seed, "sumo")
+        assert busy.error == "" and busy.outcome in ("parked", "no_spot")
+        reroute = run_episode(scenario, "sumo-reroute", seed, "sumo", traffic=False)
+        assert reroute.error == "" and reroute.outcome == "parked"
+    assert {p.name: p.read_bytes() for p in (tmp_path / "lot").iterdir()} == before
