@@ -44,6 +44,8 @@ JUNCTION_PREFIX = ":"  # planner node of a junction: ":<junction id>" (SUMO's ow
 PLACE_MARK = "@"  # a place is "<edge>@<parking area>" (+ "#k" for the k-th of a roadside area)
 DOOR_MARGIN = 0.5  # the door may lie this fraction of the network's diagonal outside it
 VEHICLE_CLASS = "passenger"
+MAX_PLACES = 200_000  # as many as the largest grid a scenario may declare
+MAX_FILE_BYTES = 512_000_000  # a network or additional file larger than this is refused unread
 
 
 class NetworkError(InputError):
@@ -112,9 +114,23 @@ def _fail(spec: NetworkSpec, what: str) -> NetworkError:
     return NetworkError(f"{spec.net.name}: {what}")
 
 
-def _lane_pos(value: str | None, default: float, length: float) -> float:
+class _BadValue(ValueError):
+    """An attribute that is not the number it must be (the reader names the area)."""
+
+
+def _number(value: object, what: str) -> float:
+    try:
+        number = float(str(value))
+    except ValueError:
+        raise _BadValue(f"{what}={value!r} is not a number") from None
+    if not math.isfinite(number):
+        raise _BadValue(f"{what}={value!r} is not a finite number")
+    return number
+
+
+def _lane_pos(value: str | None, default: float, length: float, what: str) -> float:
     """A lane position as SUMO reads it: a negative one counts from the lane's end."""
-    pos = default if value is None else float(value)
+    pos = default if value is None else _number(value, what)
     return min(max(length + pos if pos < 0 else pos, 0.0), length)
 
 
@@ -130,17 +146,26 @@ def _units(area, lane) -> list[Unit]:
     import sumolib.geomhelper as gh
 
     length = lane.getLength()
-    start = _lane_pos(area.startPos, 0.0, length)
-    end = _lane_pos(area.endPos, length, length)
+    start = _lane_pos(area.startPos, 0.0, length, "startPos")
+    end = _lane_pos(area.endPos, length, length, "endPos")
+    if end < start:
+        raise _BadValue(f"endPos {end:g} lies before startPos {start:g} on its lane")
     shape = lane.getShape()
     spaces = list(area.space) if area.hasChild("space") else []
-    roadside = int(float(area.roadsideCapacity or 0))
+    roadside = _number(area.roadsideCapacity or 0, "roadsideCapacity")
+    if roadside != int(roadside) or not 0 <= roadside <= MAX_PLACES:
+        raise _BadValue(
+            f"roadsideCapacity={area.roadsideCapacity!r} is not a whole number of places"
+        )
+    roadside = int(roadside)
     n = roadside + len(spaces)
+    if n > MAX_PLACES:
+        raise _BadValue(f"holds {n} places, more than the {MAX_PLACES} a lot may hold")
     if n == 1:  # a single place: SUMO stops at the area's end
         if spaces:
             space = spaces[0]
-            angle = float(space.angle) if space.angle is not None else None
-            return [(start, end, float(space.x), float(space.y), True, angle)]
+            angle = _number(space.angle, "angle") if space.angle is not None else None
+            return [(start, end, _number(space.x, "x"), _number(space.y, "y"), True, angle)]
         x, y = gh.positionAtShapeOffset(shape, (start + end) / 2)
         return [(start, end, x, y, False, None)]
     slot = (end - start) / n if n else 0.0
@@ -149,10 +174,10 @@ def _units(area, lane) -> list[Unit]:
         x, y = gh.positionAtShapeOffset(shape, start + (k + 0.5) * slot)
         units.append((start + k * slot, start + (k + 1) * slot, x, y, False, None))
     for space in spaces:
-        x, y = float(space.x), float(space.y)
+        x, y = _number(space.x, "x"), _number(space.y, "y")
         along = gh.polygonOffsetWithMinimumDistanceToPoint((x, y), shape, perpendicular=False)
         stop = min(end, max(along, start) + slot / 2)
-        angle = float(space.angle) if space.angle is not None else None
+        angle = _number(space.angle, "angle") if space.angle is not None else None
         units.append((max(start, stop - slot), stop, x, y, True, angle))
     return units
 
@@ -163,9 +188,12 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
 
     by_edge: dict[str, list[Place]] = {}
     seen: set[str] = set()
+    total = 0
     for path in spec.additional:
         if not path.is_file():
             raise _fail(spec, f"additional file {path} does not exist")
+        _check_size(spec, path)
+        _check_writes_nothing(spec, path)
         try:
             areas = list(sumolib.xml.parse(str(path), "parkingArea"))
         except Exception as err:  # noqa: BLE001 - any parse failure is bad input
@@ -184,7 +212,13 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
             if str(area.id) in seen:
                 raise _fail(spec, f"parkingArea {area.id} is defined twice")
             seen.add(str(area.id))
-            units = _units(area, lane)
+            try:
+                units = _units(area, lane)
+            except _BadValue as err:
+                raise _fail(spec, f"parkingArea {area.id}: {err}") from None
+            total += len(units)
+            if total > MAX_PLACES:
+                raise _fail(spec, f"the parking areas hold more than {MAX_PLACES} places")
             split = len(units) > 1
             for k, (start, stop, x, y, space, angle) in enumerate(units):
                 name = f"{area.id}#{k}" if split else str(area.id)
@@ -206,6 +240,38 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
     for places in by_edge.values():
         places.sort(key=lambda p: (p.pos, p.area))
     return by_edge
+
+
+FILE_ATTRIBUTES = ("file", "output", "href")  # where SUMO writes an output, or reads more input
+
+
+def _check_writes_nothing(spec: NetworkSpec, path: Path) -> None:
+    """Refuse an additional element that names a file: SUMO would write its output (a
+    detector's, ``edgeData``...) wherever it says, or read more elements from it (``include``);
+    parksim writes only what it is told to (SUMO's outputs: ``--sumo-output``)."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        for _, element in ET.iterparse(path, events=("start",)):
+            for attr in FILE_ATTRIBUTES:
+                if attr in element.attrib:
+                    raise _fail(
+                        spec,
+                        f"{path.name}: <{element.tag} id={element.get('id', '')!r}> names a file"
+                        f" ({attr}={element.get(attr)!r}); parksim loads additionals that write"
+                        " and include nothing (ask for SUMO's outputs with --sumo-output)",
+                    )
+    except ET.ParseError as err:
+        raise _fail(spec, f"cannot read {path.name}: {err}") from None
+
+
+def _check_size(spec: NetworkSpec, path: Path) -> None:
+    size = path.stat().st_size
+    if size > MAX_FILE_BYTES:
+        raise _fail(
+            spec,
+            f"{path.name} is {size / 1e6:.0f} MB, more than the {MAX_FILE_BYTES / 1e6:.0f} MB read",
+        )
 
 
 def _drivable(edge) -> bool:
@@ -249,6 +315,7 @@ def read_sumo_lot(spec: NetworkSpec) -> SumoLot:
 
     if not spec.net.is_file():
         raise _fail(spec, "the network file does not exist")
+    _check_size(spec, spec.net)
     try:
         net = sumolib.net.readNet(str(spec.net), withInternal=True)
     except Exception as err:  # noqa: BLE001 - any parse failure is bad input

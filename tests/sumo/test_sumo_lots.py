@@ -236,3 +236,44 @@ def test_areas_of_several_places_are_split_and_run_alike(tmp_path, areas):
         reroute = run_episode(scenario, "sumo-reroute", seed, "sumo", traffic=False)
         assert reroute.error == "" and reroute.outcome == "parked"
     assert {p.name: p.read_bytes() for p in (tmp_path / "lot").iterdir()} == before
+
+
+@pytest.mark.parametrize(
+    "edit,message",
+    [
+        (lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="lots"', 1), "not a number"),
+        (lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="1e9"', 1), "whole number"),
+        (lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="2.5"', 1), "whole number"),
+        (lambda t: t.replace('startPos="0.00"', 'startPos="nan"', 1), "not a finite number"),
+        (lambda t: t.replace('startPos="0.00"', 'startPos="500"', 1), "lies before startPos"),
+        (
+            lambda t: t.replace(
+                "</additional>",
+                '<e1Detector id="d" lane="in_0" pos="1" file="/tmp/elsewhere.xml"/></additional>',
+            ),
+            "names a file",
+        ),
+        (
+            lambda t: t.replace("</additional>", '<include href="more.xml"/></additional>'),
+            "names a file",
+        ),
+        (
+            lambda t: t.replace(
+                "</additional>",
+                t[t.index("<parkingArea") : t.index("</parkingArea>")]
+                + "</parkingArea></additional>",
+            ),
+            "defined twice",
+        ),
+        (lambda t: t.replace("</additional>", ""), "cannot read"),
+    ],
+)
+def test_bad_parking_areas_get_one_clear_line(tmp_path, specs, edit, message):
+    """Hostile additionals: every one a single line naming the problem, nothing written."""
+    (add,) = specs["joined"].additional
+    bad = tmp_path / "bad.add.xml"
+    bad.write_text(edit(add.read_text()))
+    with pytest.raises(NetworkError, match=message) as err:
+        read_sumo_lot(dataclasses.replace(specs["joined"], additional=(bad,)))
+    assert "\n" not in str(err.value)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.add.xml"]
