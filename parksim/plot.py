@@ -105,14 +105,16 @@ def plot_network_episode(
     drive = source.drive_shape(record.path)
     if len(drive) > 1:
         ax.plot(*zip(*drive, strict=False), color=PATH, lw=2, zorder=3, label="ego path")
-    if record.parked_node:
-        shape = source.shapes[record.parked_node]
+    if record.parked_spot:
+        place = source.places[record.parked_spot]
         ax.plot(
-            *zip(*shape, strict=False),
+            place.x,
+            place.y,
+            "s",
+            ms=9,
             color=TOOK,
-            lw=3,
             zorder=4,
-            label=f"parked on {record.parked_node}",
+            label=f"parked at {place.area}",
         )
     ax.plot(*lot.door, "*", color="#1e88e5", ms=18, zorder=5, label="door")
     gate = source.shapes[scenario.network.entrance]

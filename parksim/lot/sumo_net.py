@@ -95,15 +95,34 @@ class SumoLot:
     shapes: dict[str, tuple[tuple[float, float], ...]] = field(repr=False)  # their lane 0
 
     def drive_shape(self, path: Iterable[str]) -> list[tuple[float, float]]:
-        """The lane geometry of a planner path, edge after edge (for pictures)."""
+        """The lane geometry of a planner path, edge after edge, to the place it ends at (for
+        pictures)."""
         nodes = list(path)
+        edges = [e for a, b in zip(nodes, nodes[1:], strict=False) for e in self.move_edges[(a, b)]]
         points: list[tuple[float, float]] = []
-        for a, b in zip(nodes, nodes[1:], strict=False):
-            for edge in self.move_edges.get((a, b), ()):
-                points.extend(self.shapes.get(edge, ()))
+        for k, edge in enumerate(edges):
+            shape = self.shapes.get(edge, ())
+            place = self.places.get(nodes[-1])
+            if k == len(edges) - 1 and place is not None and place.lane.rsplit("_", 1)[0] == edge:
+                shape = _cut(shape, place.pos)
+            points.extend(shape)
         return points
 
     bounds: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+
+def _cut(shape: tuple[tuple[float, float], ...], length: float) -> tuple[tuple[float, float], ...]:
+    """The first ``length`` metres of a polyline."""
+    out = [shape[0]]
+    for a, b in zip(shape, shape[1:], strict=False):
+        step = math.dist(a, b)
+        if step >= length:
+            t = length / step if step else 0.0
+            out.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+            return tuple(out)
+        out.append(b)
+        length -= step
+    return tuple(out)
 
 
 def junction_node(junction_id: str) -> str:

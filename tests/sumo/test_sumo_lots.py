@@ -149,13 +149,31 @@ def test_the_imported_osm_lot_runs_alike_on_both_backends(osm_spec):
         assert reroute.error == "" and reroute.outcome == "parked"
 
 
-def test_the_shipped_real_lot_runs_on_both_backends(capsys):
-    from parksim.cli import main
+def test_the_shipped_real_lot_runs_and_draws_on_both_backends(tmp_path, capsys):
+    import json
+    import math
 
-    scenario = ROOT / "scenarios" / "helsinki.toml"
+    import sumolib.geomhelper as gh
+
+    from parksim.cli import main
+    from parksim.scenario.model import sumo_lot_for
+
+    path = ROOT / "scenarios" / "helsinki.toml"
+    scenario = load_scenario(path)
+    assert scenario.lot().n_spots == 43
+    source = sumo_lot_for(scenario.network)
     for backend in ("graph", "sumo"):
-        assert main(["run", str(scenario), "--backend", backend, "--seed", "31", "--json"]) == 0
-    assert load_scenario(scenario).lot().n_spots == 43
+        out = tmp_path / f"{backend}.png"
+        args = ["run", str(path), "--backend", backend, "--seed", "31", "--json"]
+        assert main([*args, "--plot", str(out)]) == 0
+        record = json.loads(capsys.readouterr().out)
+        assert record["outcome"] == "parked" and out.stat().st_size > 10_000
+        # the path drawn runs along the lanes to the stop of the place it parked at
+        place = source.places[record["parked_spot"]]
+        end = source.drive_shape(record["path"])[-1]
+        lane = source.shapes[place.lane.rsplit("_", 1)[0]]
+
+        assert math.dist(end, gh.positionAtShapeOffset(lane, place.pos)) < 0.5
 
 
 def _write(tmp_path: Path, spec, **change) -> Path:
