@@ -463,6 +463,7 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
     def gap_into(eid: str) -> float:
         """The junction's length before ``eid``: the mean over the edges leading into it."""
         into = [gaps[(p, eid)] for p in preds[eid] if (p, eid) in gaps]
+        into = into or [g for (_, after), g in gaps.items() if after == eid]  # turnarounds only
         return sum(into) / len(into) if into else 0.0
 
     aisles: list[Aisle] = []
@@ -499,8 +500,8 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
             continue
         a, b = add_junction(e.getFromNode()), add_junction(e.getToNode())
         edge_nodes[eid] = [(b, e.getLength())]  # driven by SUMO's choice, if not by the planner's
-        if eid == spec.entrance:
-            continue
+        if eid == spec.entrance and not any(after == eid for _, after in gaps):
+            continue  # only driven to arrive (else a way through the lot like any other)
         length = gap_into(eid) + e.getLength()
         if (a, b) in move_edges and lengths[(a, b)] <= length:
             continue  # a parallel, longer edge: driven never by the planner's choice

@@ -34,8 +34,10 @@ class OraclePlanner:
         best_cost, target, walk = INF, None, [here]
         if here in self.free_nodes:
             best_cost, target = costs.park_cost(here), here
-        if not directions(lot, knowledge, costs):
-            return best_cost, target, walk
+        if not knowledge.unvisited_aisles(lot) and lot.aisle_of(here) is None:
+            return best_cost, target, walk  # the lap is driven: nothing is reachable in it
+        # (not ``directions``: a walk to a known free spot need not cover the other aisles,
+        # and on a lot where no lap covers them after that spot's aisle it must not stop there)
         blocked = knowledge.blocked_aisles(lot)
         routes = reach(geo, knowledge.prev, here, blocked)
         run = routes.costs()

@@ -321,10 +321,10 @@ class PlannerAgent(SumoAgent):
             # through an aisle already driven), the search ends there, as on the graph
             if world.frozen or not self.lot.can_lap(knowledge.prev, knowledge.here):
                 self.knowledge, self.expected = knowledge, None
-                log.finish(
+                log.finish(  # having driven to this node (it decided a lead before it)
                     "no_spot",
                     world.now() - self.start_time + self.episode.patience_s,
-                    self.driven(),
+                    max(0.0, self.node_at - self.odo0),
                 )
                 return
             log.lap_complete(world.now())

@@ -28,13 +28,15 @@ def specs(tmp_path_factory):
     return {name: handmade.build(name, folder / name) for name in handmade.LOTS}
 
 
-@pytest.fixture(scope="module")
-def osm_spec(tmp_path_factory):
+@pytest.fixture(scope="module", params=["helsinki_27558514", "helsinki_27572901"])
+def osm_spec(tmp_path_factory, request):
+    """An imported OSM lot: a two-way aisle, and one-way aisles whose only way on is the
+    entrance road again (driven as a way through the lot, never searched)."""
     from parksim.cli import main
     from parksim.lot.sumo_net import spec_of
 
     out = tmp_path_factory.mktemp("osm")
-    name = "helsinki_27558514"
+    name = request.param
     assert main(["import-osm", str(ROOT / "scenarios/osm" / f"{name}.osm"), "--out", str(out)]) == 0
     import tomllib
 
@@ -142,7 +144,7 @@ def test_the_imported_osm_lot_runs_alike_on_both_backends(osm_spec):
         for strategy in STRATEGIES:
             graph = run_episode(scenario, strategy, seed, "graph")
             sumo = run_episode(scenario, strategy, seed, "sumo", traffic=False)
-            assert sumo.error == ""
+            assert sumo.error == "" and graph.outcome == "parked", strategy
             assert (sumo.parked_node, sumo.path) == (graph.parked_node, graph.path), strategy
             assert sumo.drive_m == pytest.approx(graph.drive_m, abs=0.05), strategy
         reroute = run_episode(scenario, "sumo-reroute", seed, "sumo", traffic=False)
