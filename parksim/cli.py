@@ -130,10 +130,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise BadInput("--out: only for a scenario with [searchers] (a row per vehicle)")
     _check_run_strategy(args, scenario)
     if args.backend == "sumo":
-        from parksim.experiments.plan import check_sumo_speed
+        from parksim.experiments.plan import check_sumo_scenario
         from parksim.saturation import scenario_warnings
 
-        check_sumo_speed(scenario)
+        check_sumo_scenario(scenario)
         for line in scenario_warnings(scenario):
             print(f"parksim: warning: {line}", file=sys.stderr)
     options: dict = {"gui": True} if getattr(args, "gui", False) else {}

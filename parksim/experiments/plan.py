@@ -147,8 +147,10 @@ def realised_occupancy(scenario: Scenario) -> float:
     return occupancy_key(1.0 - free_spot_count(lot, scenario.occupancy) / lot.n_spots)
 
 
-def check_sumo_speed(scenario: Scenario) -> None:
-    """Refuse an ego speed at which SUMO cannot stop the car for the first stall it passes.
+def check_sumo_scenario(scenario: Scenario) -> None:
+    """Refuse a scenario SUMO cannot run: a network SUMO will not load
+    (:func:`parksim.sumo.user_net.check_loads`), or an ego speed at which SUMO cannot stop the
+    car for the first stall it passes.
 
     The ego decides at a node a braking distance and a step ahead of it
     (:func:`parksim.sumo.controller.decision_lead`); it enters at the start of the road before
@@ -162,7 +164,12 @@ def check_sumo_speed(scenario: Scenario) -> None:
     road, what = OUTSIDE_LENGTH, "it drives before the gate"
     if scenario.network is not None:
         from parksim.scenario.model import sumo_lot_for
+        from parksim.sumo.user_net import UserNetMap, check_loads
 
+        try:
+            check_loads(UserNetMap(sumo_lot_for(scenario.network)))
+        except InputError as err:
+            raise PlanError(f"{scenario.source}: network: {err}") from None
         road = sumo_lot_for(scenario.network).edge_lengths[scenario.network.entrance]
         what = f"of the entrance edge {scenario.network.entrance!r}"
     speed, dt = scenario.episode.speed_mps, scenario.traffic.step_length
@@ -226,7 +233,7 @@ def plan_sweep(
             " install libsumo and sumolib, or use --backend graph"
         )
     if backend == "sumo":
-        check_sumo_speed(scenario)
+        check_sumo_scenario(scenario)
     for name in strategies:
         try:
             strategy(name, backend, "--strategies")

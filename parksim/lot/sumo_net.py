@@ -38,6 +38,7 @@ from pathlib import Path
 
 from parksim.errors import InputError
 from parksim.lot.grid import ENTRANCE
+from parksim.lot.layout import MAX_COLUMNS
 from parksim.lot.model import Aisle, Entrance, Exit, Lot, Node, make_lot
 
 JUNCTION_PREFIX = ":"  # planner node of a junction: ":<junction id>" (SUMO's own notation)
@@ -45,6 +46,7 @@ PLACE_MARK = "@"  # a place is "<edge>@<parking area>" (+ "#k" for the k-th of a
 DOOR_MARGIN = 0.5  # the door may lie this fraction of the network's diagonal outside it
 VEHICLE_CLASS = "passenger"
 MAX_PLACES = 200_000  # as many as the largest grid a scenario may declare
+MAX_AISLE_PLACES = 2 * (MAX_COLUMNS - 2)  # as many as the longest aisle of a grid
 MAX_FILE_BYTES = 512_000_000  # a network or additional file larger than this is refused unread
 
 
@@ -147,10 +149,34 @@ def _number(value: object, what: str) -> float:
     return number
 
 
-def _lane_pos(value: str | None, default: float, length: float, what: str) -> float:
-    """A lane position as SUMO reads it: a negative one counts from the lane's end."""
-    pos = default if value is None else _number(value, what)
-    return min(max(length + pos if pos < 0 else pos, 0.0), length)
+MIN_STRETCH = 0.1  # m: SUMO's shortest stopping place (POSITION_EPS)
+
+
+def _stretch(area, length: float) -> tuple[float, float]:
+    """An area's (start, end) on its lane, checked as SUMO checks a stopping place: a negative
+    position counts from the lane's end; out of the lane or shorter than :data:`MIN_STRETCH`
+    is refused, unless ``friendlyPos`` asks SUMO to move it in (then parksim moves it too)."""
+    start = 0.0 if area.startPos is None else _number(area.startPos, "startPos")
+    end = length if area.endPos is None else _number(area.endPos, "endPos")
+    start, end = (start + length if start < 0 else start), (end + length if end < 0 else end)
+    friendly = str(area.friendlyPos or "").lower() in ("true", "1", "yes", "on", "x")
+    if MIN_STRETCH > length:
+        raise _BadValue(f"its lane is {length:g} m long, shorter than SUMO's {MIN_STRETCH} m")
+    if end < MIN_STRETCH or end > length:
+        if not friendly:
+            raise _BadValue(
+                f"endPos {end:g} lies outside its {length:g} m lane (SUMO refuses it;"
+                ' friendlyPos="true" moves it in)'
+            )
+        end = min(max(end, MIN_STRETCH), length)
+    if start < 0 or start > end - MIN_STRETCH:
+        if not friendly:
+            raise _BadValue(
+                f"startPos {start:g} does not lie at least {MIN_STRETCH} m before endPos"
+                f' {end:g} (SUMO refuses it; friendlyPos="true" moves it)'
+            )
+        start = min(max(start, 0.0), end - MIN_STRETCH)
+    return start, end
 
 
 Unit = tuple[float, float, float, float, bool, float | None]  # start, stop, x, y, space, angle
@@ -164,11 +190,7 @@ def _units(area, lane) -> list[Unit]:
     """
     import sumolib.geomhelper as gh
 
-    length = lane.getLength()
-    start = _lane_pos(area.startPos, 0.0, length, "startPos")
-    end = _lane_pos(area.endPos, length, length, "endPos")
-    if end < start:
-        raise _BadValue(f"endPos {end:g} lies before startPos {start:g} on its lane")
+    start, end = _stretch(area, lane.getLength())
     shape = lane.getShape()
     spaces = list(area.space) if area.hasChild("space") else []
     roadside = _number(area.roadsideCapacity or 0, "roadsideCapacity")
@@ -180,6 +202,8 @@ def _units(area, lane) -> list[Unit]:
     n = roadside + len(spaces)
     if n > MAX_PLACES:
         raise _BadValue(f"holds {n} places, more than the {MAX_PLACES} a lot may hold")
+    if n == 0:  # no place at all: nothing to search
+        return []
     if n == 1:  # a single place: SUMO stops at the area's end
         if spaces:
             space = spaces[0]
@@ -188,6 +212,11 @@ def _units(area, lane) -> list[Unit]:
         x, y = gh.positionAtShapeOffset(shape, (start + end) / 2)
         return [(start, end, x, y, False, None)]
     slot = (end - start) / n if n else 0.0
+    if slot < 2 * MIN_STRETCH:
+        raise _BadValue(
+            f"holds {n} places in {end - start:.3g} m: split into areas of one place each, they"
+            f" would be shorter than the {2 * MIN_STRETCH:g} m parksim needs"
+        )
     units: list[Unit] = []
     for k in range(roadside):
         x, y = gh.positionAtShapeOffset(shape, start + (k + 0.5) * slot)
@@ -209,24 +238,16 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
     seen: set[str] = set()
     total = 0
     for path in spec.additional:
-        if not path.is_file():
-            raise _fail(spec, f"additional file {path} does not exist")
-        _check_size(spec, path)
-        _check_writes_nothing(spec, path)
+        _check_file(spec, path, f"additional file {path}")
+        _check_elements(spec, path, network=False)
         try:
             areas = list(sumolib.xml.parse(str(path), "parkingArea"))
         except Exception as err:  # noqa: BLE001 - any parse failure is bad input
             raise _fail(spec, f"cannot read {path.name}: {err}") from None
         for area in areas:
-            lane_id = str(area.lane)
-            if not net.hasEdge(lane_id.rsplit("_", 1)[0]) or lane_id.rsplit("_", 1)[-1] == "":
-                raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id}, not in the net")
-            try:
-                lane = net.getLane(lane_id)
-            except Exception:  # noqa: BLE001 - sumolib raises several kinds for a bad lane
-                raise _fail(
-                    spec, f"parkingArea {area.id} is on lane {lane_id}, not in the net"
-                ) from None
+            if not area.id:
+                raise _fail(spec, f"{path.name}: a parkingArea has no id")
+            lane = _lane_of(spec, net, area)
             edge = lane.getEdge().getID()
             if str(area.id) in seen:
                 raise _fail(spec, f"parkingArea {area.id} is defined twice")
@@ -246,7 +267,7 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
                         f"{edge}{PLACE_MARK}{name}",
                         name,
                         str(area.id),
-                        lane_id,
+                        lane.getID(),
                         start,
                         stop,
                         float(x),
@@ -256,35 +277,99 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
                         angle,
                     )
                 )
+    names = [p.area for places in by_edge.values() for p in places]
+    if len(set(names)) < len(names):
+        twice = sorted(n for n in set(names) if names.count(n) > 1)[0]
+        raise _fail(
+            spec,
+            f"parking area {twice!r} is named twice: split into places, an area of several is"
+            " named <area>#k, which another area already is",
+        )
     for places in by_edge.values():
         places.sort(key=lambda p: (p.pos, p.area))
     return by_edge
 
 
-FILE_ATTRIBUTES = ("file", "output", "href")  # where SUMO writes an output, or reads more input
+def _lane_of(spec: NetworkSpec, net, area):
+    """The lane an area names: ``<edge>_<index>``, an edge of the net and one of its lanes."""
+    lane_id = str(area.lane)
+    edge_id, _, index = lane_id.rpartition("_")
+    if not edge_id or not index.isdigit() or not net.hasEdge(edge_id):
+        raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id!r}, not in the net")
+    edge = net.getEdge(edge_id)
+    if edge.getFunction() == "internal" or int(index) >= len(edge.getLanes()):
+        raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id!r}, not in the net")
+    return edge.getLanes()[int(index)]
 
 
-def _check_writes_nothing(spec: NetworkSpec, path: Path) -> None:
-    """Refuse an additional element that names a file: SUMO would write its output (a
-    detector's, ``edgeData``...) wherever it says, or read more elements from it (``include``);
-    parksim writes only what it is told to (SUMO's outputs: ``--sumo-output``)."""
+# What parksim lets SUMO load from a user's files: a network's own elements, and in additionals
+# parking areas, stops and shapes. Anything else may write files (detectors, edgeData, timed
+# events), read more (include), or act on the cars parksim drives (rerouters, vTypes,
+# vaporizers), so it is refused.
+NET_ELEMENTS = frozenset(
+    "net location type laneType restriction edge lane param stopOffset neigh tlLogic phase"
+    " condition assignment function junction request connection prohibition roundabout crossing"
+    " walkingArea".split()
+)
+ADDITIONAL_ELEMENTS = frozenset(
+    "parkingArea space param busStop trainStop containerStop chargingStation access poly poi"
+    " location".split()
+)
+ADDITIONAL_ROOTS = frozenset({"additional", "add", "routes"})
+
+
+def _check_elements(spec: NetworkSpec, path: Path, network: bool) -> None:
+    """Refuse a file with an element parksim does not let SUMO load (streamed: a large file
+    is read in bounded memory); a ``parkingArea`` must stand at the top of its file."""
     import xml.etree.ElementTree as ET
 
+    allowed = NET_ELEMENTS if network else ADDITIONAL_ELEMENTS
+    depth = 0
     try:
-        for _, element in ET.iterparse(path, events=("start",)):
-            for attr in FILE_ATTRIBUTES:
-                if attr in element.attrib:
+        for event, element in ET.iterparse(path, events=("start", "end")):
+            if event == "end":
+                depth -= 1
+                if depth <= 1:
+                    element.clear()
+                continue
+            depth += 1
+            tag = element.tag
+            if depth == 1:
+                roots = {"net"} if network else ADDITIONAL_ROOTS
+                if tag not in roots:
                     raise _fail(
                         spec,
-                        f"{path.name}: <{element.tag} id={element.get('id', '')!r}> names a file"
-                        f" ({attr}={element.get(attr)!r}); parksim loads additionals that write"
-                        " and include nothing (ask for SUMO's outputs with --sumo-output)",
+                        f"{path.name}: expected a <{'net' if network else 'additional'}>"
+                        f" file, got <{tag}>",
                     )
+                continue
+            if tag not in allowed:
+                what = "a network's own elements" if network else "parking areas, stops and shapes"
+                raise _fail(
+                    spec,
+                    f"{path.name}: <{tag} id={element.get('id', '')!r}> is not loaded: parksim"
+                    f" lets SUMO read {what} from it (for SUMO's outputs use --sumo-output)",
+                )
+            if tag == "parkingArea" and depth != 2:
+                raise _fail(
+                    spec,
+                    f"{path.name}: parkingArea {element.get('id')!r} stands inside another"
+                    " element; parksim reads parking areas at the top of the file",
+                )
     except ET.ParseError as err:
         raise _fail(spec, f"cannot read {path.name}: {err}") from None
+    except OSError as err:
+        raise _fail(spec, f"cannot read {path.name}: {err.strerror or err}") from None
 
 
-def _check_size(spec: NetworkSpec, path: Path) -> None:
+def _check_file(spec: NetworkSpec, path: Path, what: str) -> None:
+    """A regular file SUMO can be given and parksim can read, not too large."""
+    if not path.exists():
+        raise _fail(spec, f"{what} does not exist")
+    if not path.is_file():
+        raise _fail(spec, f"{what} is not a regular file")
+    if "," in str(path):
+        raise _fail(spec, f"{what}: SUMO takes no ',' in a file's path (it separates files)")
     size = path.stat().st_size
     if size > MAX_FILE_BYTES:
         raise _fail(
@@ -332,9 +417,8 @@ def read_sumo_lot(spec: NetworkSpec) -> SumoLot:
     """The lot of a SUMO network and its parking areas (raises :class:`NetworkError`)."""
     import sumolib
 
-    if not spec.net.is_file():
-        raise _fail(spec, "the network file does not exist")
-    _check_size(spec, spec.net)
+    _check_file(spec, spec.net, "the network file")
+    _check_elements(spec, spec.net, network=True)
     try:
         net = sumolib.net.readNet(str(spec.net), withInternal=True)
     except Exception as err:  # noqa: BLE001 - any parse failure is bad input
@@ -493,6 +577,12 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
             if b == end:
                 arrived_by[(a, b)] = eb
         spots = tuple(n for n, _, _ in walk[1:-1])
+        if len(spots) > MAX_AISLE_PLACES:
+            raise _fail(
+                spec,
+                f"the aisle along {chain[0]} holds {len(spots)} places, more than the"
+                f" {MAX_AISLE_PLACES} of a grid's longest aisle (a planner decides at each)",
+            )
         aisles.append(Aisle(k, spots, (start, end), two_way=False, name=chain[0]))
     # edges without places: one move each between the junctions at their ends
     for eid, e in edges.items():
@@ -570,9 +660,16 @@ def spec_of(
 ) -> NetworkSpec:
     """A :class:`NetworkSpec` with paths resolved against ``base`` (the scenario's folder)."""
     root = Path(base)
+
+    def resolved(name: str | Path) -> Path:
+        try:
+            return (root / name).resolve()
+        except (OSError, RuntimeError, ValueError) as err:  # a link loop, a NUL byte...
+            raise NetworkError(f"{str(name)!r} is not a usable path: {err}") from None
+
     return NetworkSpec(
-        net=(root / net).resolve(),
-        additional=tuple((root / a).resolve() for a in additional),
+        net=resolved(net),
+        additional=tuple(resolved(a) for a in additional),
         entrance=str(entrance),
         exit=str(exit),
         door=(float(door[0]), float(door[1])),

@@ -17,14 +17,19 @@ from __future__ import annotations
 
 import hashlib
 import os
+import stat
+import subprocess
 import tempfile
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from parksim.errors import InputError
 from parksim.lot import Lot, Spot
 from parksim.lot.sumo_net import Place, SumoLot
+
+LOAD_TIMEOUT_S = 300.0  # loading a network SUMO takes longer for is refused
 
 
 @dataclass(frozen=True, eq=False)
@@ -195,23 +200,41 @@ def _split_areas(path: Path, places: list[Place]) -> str:
 
 
 def _cached(folder: Path, name: str, text: str) -> Path:
-    """Write ``text`` once into ``folder`` under a name keyed by it (atomic: a concurrent
-    writer writes the same text)."""
+    """Write ``text`` into ``folder`` under a name keyed by it, unless a file there already
+    holds exactly it (atomic: a concurrent writer writes the same text)."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:16]
     path = folder / f"{digest}.{name}"
-    if not path.is_file():
-        staging = folder / f".{digest}.{os.getpid()}.tmp"
-        staging.write_text(text, encoding="utf-8")
-        staging.replace(path)
+    if path.is_file() and not path.is_symlink() and path.read_text(encoding="utf-8") == text:
+        return path
+    staging = folder / f".{digest}.{os.getpid()}.tmp"
+    staging.write_text(text, encoding="utf-8")
+    staging.replace(path)
     return path
+
+
+def cache_folder() -> Path:
+    """This user's private folder for generated SUMO files (refused if anyone else could
+    write there, or if it is a link: SUMO loads what it holds)."""
+    folder = Path(tempfile.gettempdir()) / f"parksim-user-nets-{os.getuid()}"
+    folder.mkdir(mode=0o700, exist_ok=True)
+    info = folder.lstat()
+    if (
+        not stat.S_ISDIR(info.st_mode)
+        or info.st_uid != os.getuid()
+        or info.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
+    ):
+        raise InputError(
+            f"{folder}: not a folder only this user can write; parksim keeps the SUMO files it"
+            " generates for a network there (remove it and run again)"
+        )
+    return folder
 
 
 def user_net_files(netmap: UserNetMap) -> UserNetFiles:
     """The user's files (those with areas to split rewritten into a cache folder), and the
     rerouter, written there too."""
     spec = netmap.source.spec
-    folder = Path(tempfile.gettempdir()) / "parksim-user-nets"
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = cache_folder()
     split = [p for p in netmap.source.places.values() if p.split]
     additional = []
     for path in spec.additional:
@@ -230,3 +253,41 @@ def _areas_in(path: Path) -> set[str]:
     import sumolib
 
     return {str(a.id) for a in sumolib.xml.parse(str(path), "parkingArea")}
+
+
+def _sumo_binary() -> str:
+    import sumolib
+
+    return sumolib.checkBinary("sumo")
+
+
+@lru_cache(maxsize=64)
+def _load_problem(net: Path, additional: str, stamp: tuple) -> str | None:
+    """SUMO's first error on loading the files (None: they load). ``stamp`` keys the cache to
+    the files' sizes and times."""
+    result = subprocess.run(
+        [_sumo_binary(), "-n", str(net), "-a", additional, "--begin", "0", "--end", "0"]
+        + ["--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"],
+        capture_output=True,
+        text=True,
+        timeout=LOAD_TIMEOUT_S,
+    )
+    if result.returncode == 0:
+        return None
+    lines = [line.strip() for line in result.stderr.splitlines() if line.strip()]
+    errors = [line for line in lines if line.startswith("Error:")] or lines or ["(no message)"]
+    return errors[0].removeprefix("Error:").strip()
+
+
+def check_loads(netmap: UserNetMap) -> None:
+    """Refuse a network SUMO itself will not load (whatever the reader let through), with
+    SUMO's own first error, before any episode starts."""
+    files = user_net_files(netmap)
+    paths = [files.net, *(Path(a) for a in files.additional.split(","))]
+    stamp = tuple((str(p), p.stat().st_size, p.stat().st_mtime_ns) for p in paths)
+    try:
+        problem = _load_problem(files.net, files.additional, stamp)
+    except subprocess.TimeoutExpired:
+        problem = f"it took over {LOAD_TIMEOUT_S:g} s to load"
+    if problem is not None:
+        raise InputError(f"{netmap.source.spec.net.name}: SUMO does not load it: {problem}")

@@ -265,17 +265,20 @@ def test_areas_of_several_places_are_split_and_run_alike(tmp_path, areas):
         (lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="1e9"', 1), "whole number"),
         (lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="2.5"', 1), "whole number"),
         (lambda t: t.replace('startPos="0.00"', 'startPos="nan"', 1), "not a finite number"),
-        (lambda t: t.replace('startPos="0.00"', 'startPos="500"', 1), "lies before startPos"),
+        (
+            lambda t: t.replace('startPos="0.00"', 'startPos="500"', 1),
+            "does not lie at least 0.1 m before",
+        ),
         (
             lambda t: t.replace(
                 "</additional>",
                 '<e1Detector id="d" lane="in_0" pos="1" file="/tmp/elsewhere.xml"/></additional>',
             ),
-            "names a file",
+            "is not loaded",
         ),
         (
             lambda t: t.replace("</additional>", '<include href="more.xml"/></additional>'),
-            "names a file",
+            "is not loaded",
         ),
         (
             lambda t: t.replace(
@@ -286,10 +289,35 @@ def test_areas_of_several_places_are_split_and_run_alike(tmp_path, areas):
             "defined twice",
         ),
         (lambda t: t.replace("</additional>", ""), "cannot read"),
+        (
+            lambda t: t.replace(
+                "</additional>",
+                '<timedEvent type="SaveTLSStates" source="x" dest="elsewhere.xml"/></additional>',
+            ),
+            "<timedEvent id=''> is not loaded",
+        ),
+        (lambda t: t.replace("</additional>", '<vType id="ego"/></additional>'), "not loaded"),
+        (lambda t: t.replace('lane="low_w_0"', 'lane="low_w_-1"', 1), "not in the net"),
+        (lambda t: t.replace('lane="low_w_0"', 'lane="low_w_1"', 1), "not in the net"),
+        (lambda t: t.replace('id="pa_low_w_0" ', "", 1), "has no id"),
+        (lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="40"', 1), "shorter than"),
+        (
+            lambda t: (
+                t.replace('id="pa_low_w_0"', 'id="pa"', 1)
+                .replace('roadsideCapacity="0"', 'roadsideCapacity="2"', 1)
+                .replace('id="pa_low_w_1"', 'id="pa#1"', 1)
+            ),
+            "named twice",
+        ),
+        (
+            lambda t: t.replace("<additional>", "<net>").replace("</additional>", "</net>"),
+            "expected a <additional> file",
+        ),
     ],
 )
 def test_bad_parking_areas_get_one_clear_line(tmp_path, specs, edit, message):
-    """Hostile additionals: every one a single line naming the problem, nothing written."""
+    """Hostile additionals: every one a single line naming the problem, nothing written. (Each
+    of these made SUMO write a file, start with an error, or parksim fail, before.)"""
     (add,) = specs["joined"].additional
     bad = tmp_path / "bad.add.xml"
     bad.write_text(edit(add.read_text()))
@@ -297,3 +325,93 @@ def test_bad_parking_areas_get_one_clear_line(tmp_path, specs, edit, message):
         read_sumo_lot(dataclasses.replace(specs["joined"], additional=(bad,)))
     assert "\n" not in str(err.value)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.add.xml"]
+
+
+@pytest.mark.parametrize(
+    "edit,message",
+    [
+        (
+            lambda t: t.replace(
+                "</net>", '<e1Detector id="d" lane="in_0" pos="1" file="/tmp/x.xml"/></net>'
+            ),
+            "<e1Detector id='d'> is not loaded",
+        ),
+        (lambda t: t.replace("</net>", '<include href="more.xml"/></net>'), "not loaded"),
+    ],
+)
+def test_a_network_that_would_write_or_read_more_is_refused(tmp_path, specs, edit, message):
+    net = tmp_path / "bad.net.xml"
+    net.write_text(edit(specs["joined"].net.read_text()))
+    with pytest.raises(NetworkError, match=message) as err:
+        read_sumo_lot(dataclasses.replace(specs["joined"], net=net))
+    assert "\n" not in str(err.value)
+
+
+def test_files_that_are_not_regular_or_have_commas_are_refused(tmp_path, specs):
+    with pytest.raises(NetworkError, match="is not a regular file"):
+        read_sumo_lot(dataclasses.replace(specs["joined"], additional=(Path("/dev/null"),)))
+    (add,) = specs["joined"].additional
+    comma = tmp_path / "a,b.add.xml"
+    comma.write_bytes(add.read_bytes())
+    with pytest.raises(NetworkError, match="no ',' in a file's path"):
+        read_sumo_lot(dataclasses.replace(specs["joined"], additional=(comma,)))
+
+
+def test_a_network_sumo_will_not_load_is_refused_before_any_episode(tmp_path, specs, capsys):
+    """What the reader lets through but SUMO refuses (a stop on a lane that does not exist) is
+    one line with SUMO's own reason, exit 2, on run and sweep alike, and no CSV is written."""
+    from parksim.cli import main
+
+    (add,) = specs["joined"].additional
+    bad = tmp_path / "stops.add.xml"
+    stop = '<busStop id="b" lane="nowhere_0" startPos="0" endPos="5"/>'
+    bad.write_text(add.read_text().replace("</additional>", f"{stop}</additional>"))
+    path = _write(tmp_path, specs["joined"], additional=[str(bad)])
+    assert main(["run", str(path)]) == 0  # the graph backend never loads it into SUMO
+    capsys.readouterr()
+    out = tmp_path / "sweep.csv"
+    for args in (
+        ["run", str(path), "--backend", "sumo"],
+        ["sweep", str(path), "--backend", "sumo", "--seeds", "0..1", "--out", str(out)],
+    ):
+        assert main(args) == 2
+        err = capsys.readouterr().err.strip()
+        assert "SUMO does not load it" in err and "nowhere" in err and "\n" not in err
+    assert not out.exists()
+
+
+def test_generated_files_are_checked_before_sumo_loads_them(tmp_path):
+    """A split file changed in the cache (by anyone) is written again before SUMO reads it."""
+    from parksim.sumo.backend import network_of
+
+    spec = handmade.build("l_lot", tmp_path / "lot", areas="roadside")
+    scenario = on(spec)
+    _, files = network_of(scenario)
+    (split,) = [Path(a) for a in files.additional.split(",")]
+    good = split.read_text()
+    split.write_text(good.replace("</additional>", '<e1Detector id="x"/></additional>'))
+    _, again = network_of(scenario)
+    assert Path(again.additional) == split and split.read_text() == good
+    assert run_episode(scenario, "guarded", 0, "sumo", traffic=False).outcome == "parked"
+
+
+def test_an_aisle_longer_than_a_grids_longest_is_refused(specs, monkeypatch):
+    """A planner decides at every place: an aisle of thousands of places would take minutes
+    per episode, so it is refused up front (here with the bound lowered to 5)."""
+    import parksim.lot.sumo_net as sumo_net
+
+    monkeypatch.setattr(sumo_net, "MAX_AISLE_PLACES", 5)
+    with pytest.raises(NetworkError, match="holds 7 places, more than the 5"):
+        read_sumo_lot(specs["l_lot"])
+
+
+def test_unusable_paths_are_one_line(tmp_path, specs, capsys):
+    from parksim.cli import main
+
+    loop = tmp_path / "loop.add.xml"
+    loop.symlink_to(loop)
+    for change in ({"additional": [str(loop)]}, {"net": "a\x00b.net.xml"}):
+        path = _write(tmp_path, specs["joined"], **change)
+        assert main(["run", str(path)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert "\n" not in err and "Traceback" not in err and err, change
