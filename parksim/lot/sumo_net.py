@@ -378,6 +378,21 @@ def _check_file(spec: NetworkSpec, path: Path, what: str) -> None:
         )
 
 
+def _check_geometry(spec: NetworkSpec, net, reached: set[str]) -> None:
+    """Lengths and positions the planner computes with must be numbers: every lane the car may
+    drive has a finite, positive length and finite points, and so do its junctions."""
+    for eid in sorted(reached):
+        edge = net.getEdge(eid)
+        for lane in edge.getLanes():
+            length = lane.getLength()
+            points = [c for point in lane.getShape() for c in point]
+            if not (math.isfinite(length) and length > 0 and all(map(math.isfinite, points))):
+                raise _fail(spec, f"lane {lane.getID()} has no finite, positive length and shape")
+        for junction in (edge.getFromNode(), edge.getToNode()):
+            if not all(map(math.isfinite, junction.getCoord())):
+                raise _fail(spec, f"junction {junction.getID()} has no finite position")
+
+
 def _drivable(edge) -> bool:
     return edge.getFunction() != "internal" and edge.allows(VEHICLE_CLASS)
 
@@ -444,6 +459,7 @@ def read_sumo_lot(spec: NetworkSpec) -> SumoLot:
     if spec.entrance != ENTRANCE and net.hasEdge(ENTRANCE):
         raise _fail(spec, f"edge {ENTRANCE!r} is not the entrance: the name is the planner's")
     reached = _reachable(entrance)
+    _check_geometry(spec, net, reached)
     unreached = sorted(e for e in places if e not in reached)
     if unreached:
         area = places[unreached[0]][0].area

@@ -415,3 +415,18 @@ def test_unusable_paths_are_one_line(tmp_path, specs, capsys):
         assert main(["run", str(path)]) == 2
         err = capsys.readouterr().err.strip()
         assert "\n" not in err and "Traceback" not in err and err, change
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-3", "0"])
+def test_a_lane_without_a_usable_length_is_refused(tmp_path, specs, value):
+    import re
+
+    text = specs["joined"].net.read_text()
+    bad = re.sub(r'(<lane id="low_w_0"[^>]*length=")[^"]*"', rf'\g<1>{value}"', text, count=1)
+    assert bad != text
+    net = tmp_path / "bad.net.xml"
+    net.write_text(bad)
+    # (a place on it may be what is refused first)
+    refused = "lane low_w_0 has no finite, positive length|its lane is -?[0-9]+ m long"
+    with pytest.raises(NetworkError, match=refused):
+        read_sumo_lot(dataclasses.replace(specs["joined"], net=net))
