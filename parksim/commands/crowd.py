@@ -128,7 +128,12 @@ def check_plan(plan: PopulationPlan, where: str = "mix") -> None:
     from parksim.scenario import load_scenario
     from parksim.scenario.settings import MAX_WORKERS
 
-    check_one_rate(load_scenario(plan.scenario_path))  # a population's clocks run at one rate
+    scenario = load_scenario(plan.scenario_path)
+    check_one_rate(scenario)  # a population's clocks run at one rate
+    if plan.backend == "sumo":
+        from parksim.experiments.plan import check_sumo_scenario
+
+        check_sumo_scenario(scenario)
 
     for mix in plan.mixes:
         for name, _ in mix:

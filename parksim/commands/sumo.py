@@ -17,6 +17,7 @@ def cmd_build_nets(args: argparse.Namespace) -> int:
 
 def cmd_export(args: argparse.Namespace) -> int:
     from parksim.errors import BadInput
+    from parksim.experiments.plan import check_sumo_scenario
     from parksim.planners import strategy
     from parksim.safety import MAX_SEED
     from parksim.scenario import load_scenario
@@ -27,6 +28,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     where = "--strategy" if args.strategy else f"{scenario.source}: planner.strategy"
     strategy(args.strategy or scenario.strategy, "sumo", where)
+    check_sumo_scenario(scenario)
     done = export_episode(scenario, args.seed, args.out, args.strategy)
     record = done.record
     print(

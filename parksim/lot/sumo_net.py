@@ -35,6 +35,7 @@ from collections import deque
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import cast
 
 from parksim.errors import InputError
 from parksim.lot.grid import ENTRANCE
@@ -47,6 +48,7 @@ DOOR_MARGIN = 0.5  # the door may lie this fraction of the network's diagonal ou
 VEHICLE_CLASS = "passenger"
 MAX_PLACES = 200_000  # as many as the largest grid a scenario may declare
 MAX_AISLE_PLACES = 2 * (MAX_COLUMNS - 2)  # as many as the longest aisle of a grid
+MAX_LANE_M = 100_000.0  # a lane of a lot is shorter than this (and so is a junction's)
 MAX_FILE_BYTES = 512_000_000  # a network or additional file larger than this is refused unread
 
 
@@ -150,6 +152,7 @@ def _number(value: object, what: str) -> float:
 
 
 MIN_STRETCH = 0.1  # m: SUMO's shortest stopping place (POSITION_EPS)
+TRUE_WORDS = ("true", "1", "yes", "on", "x", "t")  # what SUMO reads as true
 
 
 def _stretch(area, length: float) -> tuple[float, float]:
@@ -159,7 +162,7 @@ def _stretch(area, length: float) -> tuple[float, float]:
     start = 0.0 if area.startPos is None else _number(area.startPos, "startPos")
     end = length if area.endPos is None else _number(area.endPos, "endPos")
     start, end = (start + length if start < 0 else start), (end + length if end < 0 else end)
-    friendly = str(area.friendlyPos or "").lower() in ("true", "1", "yes", "on", "x")
+    friendly = str(area.friendlyPos or "").lower() in TRUE_WORDS
     if MIN_STRETCH > length:
         raise _BadValue(f"its lane is {length:g} m long, shorter than SUMO's {MIN_STRETCH} m")
     if end < MIN_STRETCH or end > length:
@@ -247,6 +250,20 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
         for area in areas:
             if not area.id:
                 raise _fail(spec, f"{path.name}: a parkingArea has no id")
+            if not str(area.id).isprintable():
+                raise _fail(spec, f"parkingArea {str(area.id)!r}: its id holds control characters")
+            if area.acceptedBadges:
+                raise _fail(
+                    spec,
+                    f"parkingArea {area.id}: acceptedBadges={area.acceptedBadges!r}; parksim's"
+                    " cars carry no badges (every place is open to every car)",
+                )
+            if str(area.onRoad or "").lower() in TRUE_WORDS:
+                raise _fail(
+                    spec,
+                    f"parkingArea {area.id}: onRoad parking blocks the lane; parksim parks"
+                    " cars beside it",
+                )
             lane = _lane_of(spec, net, area)
             edge = lane.getEdge().getID()
             if str(area.id) in seen:
@@ -294,12 +311,18 @@ def _lane_of(spec: NetworkSpec, net, area):
     """The lane an area names: ``<edge>_<index>``, an edge of the net and one of its lanes."""
     lane_id = str(area.lane)
     edge_id, _, index = lane_id.rpartition("_")
-    if not edge_id or not index.isdigit() or not net.hasEdge(edge_id):
+    canonical = index.isascii() and index.isdigit() and index == str(int(index))
+    if not edge_id or not canonical or not net.hasEdge(edge_id):
         raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id!r}, not in the net")
     edge = net.getEdge(edge_id)
-    if edge.getFunction() == "internal" or int(index) >= len(edge.getLanes()):
+    if int(index) >= len(edge.getLanes()):
         raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id!r}, not in the net")
-    return edge.getLanes()[int(index)]
+    if not _drivable(edge):
+        raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id!r}, not a road for cars")
+    lane = edge.getLanes()[int(index)]
+    if not lane.allows(VEHICLE_CLASS):
+        raise _fail(spec, f"parkingArea {area.id} is on lane {lane_id!r}, which cars may not use")
+    return lane
 
 
 # What parksim lets SUMO load from a user's files: a network's own elements, and in additionals
@@ -318,55 +341,104 @@ ADDITIONAL_ELEMENTS = frozenset(
 ADDITIONAL_ROOTS = frozenset({"additional", "add", "routes"})
 
 
+PARENTS = {"space": "parkingArea"}  # an element SUMO reads only inside another
+FILE_WORDS = ("file", "output", "log", "dest")  # a <param> whose key names a file SUMO writes
+MAX_ATTRIBUTE_CHARS = 1_000_000  # a longer value (a shape of millions of points) is refused
+CHUNK_BYTES = 16 * 2**20  # the XML parser is fed this much at once (few re-scans of a token)
+
+
+def _local(tag: str) -> str:
+    """A tag without its XML namespace (SUMO reads ``{ns}edge`` as ``edge``)."""
+    return tag.rsplit("}", 1)[-1]
+
+
+def _open_xml(path: Path):
+    """The file's bytes, uncompressed if gzipped (SUMO reads ``.xml.gz`` too)."""
+    import gzip
+
+    with open(path, "rb") as probe:
+        gzipped = probe.read(2) == b"\x1f\x8b"
+    return gzip.open(path, "rb") if gzipped else open(path, "rb")  # noqa: SIM115
+
+
 def _check_elements(spec: NetworkSpec, path: Path, network: bool) -> None:
-    """Refuse a file with an element parksim does not let SUMO load (streamed: a large file
-    is read in bounded memory); a ``parkingArea`` must stand at the top of its file."""
+    """Refuse a file with an element parksim does not let SUMO load, a ``<param>`` naming a
+    file SUMO would write (an actuated traffic light's detector output), or an attribute too
+    long to be a lot's; streamed in large chunks (bounded memory, and a long value is not
+    re-scanned at every small read)."""
     import xml.etree.ElementTree as ET
 
     allowed = NET_ELEMENTS if network else ADDITIONAL_ELEMENTS
-    depth = 0
+    kind = "net" if network else "additional"
+    stack: list[str] = []
+
+    def check(element) -> None:
+        tag = _local(element.tag)
+        where = f"{path.name}: <{tag} id={element.get('id', '')!r}>"
+        if not stack:
+            if tag not in ({"net"} if network else ADDITIONAL_ROOTS):
+                raise _fail(spec, f"{path.name}: expected a <{kind}> file, got <{tag}>")
+        elif tag not in allowed:
+            what = "a network's own elements" if network else "parking areas, stops and shapes"
+            raise _fail(
+                spec,
+                f"{where} is not loaded: parksim lets SUMO read {what} from it"
+                " (for SUMO's outputs use --sumo-output)",
+            )
+        elif tag == "parkingArea" and len(stack) != 1:
+            raise _fail(
+                spec,
+                f"{where} stands inside <{stack[-1]}>; parksim reads parking areas at the top"
+                " of the file",
+            )
+        elif tag in PARENTS and stack[-1] != PARENTS[tag]:
+            raise _fail(spec, f"{where} stands inside <{stack[-1]}>, not <{PARENTS[tag]}>")
+        if tag == "param" and any(w in str(element.get("key", "")).lower() for w in FILE_WORDS):
+            raise _fail(
+                spec,
+                f"{where}: param {element.get('key')!r} would make SUMO write a file; parksim"
+                " writes only what it is told (SUMO's outputs: --sumo-output)",
+            )
+        for name, value in element.attrib.items():
+            if len(value) > MAX_ATTRIBUTE_CHARS:
+                raise _fail(
+                    spec,
+                    f"{where}: {_local(name)} is {len(value)} characters long, more than the"
+                    f" {MAX_ATTRIBUTE_CHARS} parksim reads",
+                )
+
+    parser: ET.XMLPullParser = ET.XMLPullParser(events=("start", "end"))
     try:
-        for event, element in ET.iterparse(path, events=("start", "end")):
-            if event == "end":
-                depth -= 1
-                if depth <= 1:
-                    element.clear()
-                continue
-            depth += 1
-            tag = element.tag
-            if depth == 1:
-                roots = {"net"} if network else ADDITIONAL_ROOTS
-                if tag not in roots:
-                    raise _fail(
-                        spec,
-                        f"{path.name}: expected a <{'net' if network else 'additional'}>"
-                        f" file, got <{tag}>",
-                    )
-                continue
-            if tag not in allowed:
-                what = "a network's own elements" if network else "parking areas, stops and shapes"
-                raise _fail(
-                    spec,
-                    f"{path.name}: <{tag} id={element.get('id', '')!r}> is not loaded: parksim"
-                    f" lets SUMO read {what} from it (for SUMO's outputs use --sumo-output)",
-                )
-            if tag == "parkingArea" and depth != 2:
-                raise _fail(
-                    spec,
-                    f"{path.name}: parkingArea {element.get('id')!r} stands inside another"
-                    " element; parksim reads parking areas at the top of the file",
-                )
+        with _open_xml(path) as stream:
+            while chunk := stream.read(CHUNK_BYTES):
+                parser.feed(chunk)
+                for item in parser.read_events():
+                    event, element = cast("tuple[str, ET.Element]", item)  # start/end only
+                    if event == "start":
+                        check(element)
+                        stack.append(_local(element.tag))
+                    else:
+                        stack.pop()
+                        if len(stack) <= 1:
+                            element.clear()
+            parser.close()
     except ET.ParseError as err:
         raise _fail(spec, f"cannot read {path.name}: {err}") from None
-    except OSError as err:
-        raise _fail(spec, f"cannot read {path.name}: {err.strerror or err}") from None
+    except (OSError, EOFError) as err:
+        raise _fail(
+            spec, f"cannot read {path.name}: {getattr(err, 'strerror', None) or err}"
+        ) from None
 
 
 def _check_file(spec: NetworkSpec, path: Path, what: str) -> None:
     """A regular file SUMO can be given and parksim can read, not too large."""
-    if not path.exists():
+    try:
+        exists, regular = path.exists(), path.is_file()
+    except OSError as err:  # a name too long, ...
+        raise _fail(spec, f"{what}: {err.strerror or err}") from None
+    if not exists:
         raise _fail(spec, f"{what} does not exist")
-    if not path.is_file():
+    if not regular:
         raise _fail(spec, f"{what} is not a regular file")
     if "," in str(path):
         raise _fail(spec, f"{what}: SUMO takes no ',' in a file's path (it separates files)")
@@ -383,18 +455,28 @@ def _check_geometry(spec: NetworkSpec, net, reached: set[str]) -> None:
     drive has a finite, positive length and finite points, and so do its junctions."""
     for eid in sorted(reached):
         edge = net.getEdge(eid)
+        if not eid.isprintable():
+            raise _fail(spec, f"edge {eid!r}: its id holds control characters")
         for lane in edge.getLanes():
-            length = lane.getLength()
+            length, speed = lane.getLength(), lane.getSpeed()
             points = [c for point in lane.getShape() for c in point]
             if not (math.isfinite(length) and length > 0 and all(map(math.isfinite, points))):
                 raise _fail(spec, f"lane {lane.getID()} has no finite, positive length and shape")
+            if length > MAX_LANE_M:
+                raise _fail(spec, f"lane {lane.getID()} is {length:g} m long, more than a lot's")
+            if not (math.isfinite(speed) and speed > 0):
+                raise _fail(spec, f"lane {lane.getID()} has speed {speed:g}; cars must move on it")
         for junction in (edge.getFromNode(), edge.getToNode()):
-            if not all(map(math.isfinite, junction.getCoord())):
+            coord = junction.getCoord()
+            if coord is None or not all(map(math.isfinite, coord)):
                 raise _fail(spec, f"junction {junction.getID()} has no finite position")
+            if not junction.getID().isprintable():
+                raise _fail(spec, f"junction {junction.getID()!r}: its id holds control characters")
 
 
 def _drivable(edge) -> bool:
-    return edge.getFunction() != "internal" and edge.allows(VEHICLE_CLASS)
+    """A road for cars (not an internal lane, a crossing or a walking area)."""
+    return edge.getFunction() in ("", "normal", "connector") and edge.allows(VEHICLE_CLASS)
 
 
 def _successors(edge) -> list:
@@ -531,6 +613,11 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
         for n in _successors(e)
         if n.getID() in edges
     }
+    for (a, b), gap in gaps.items():
+        if not (math.isfinite(gap) and 0 <= gap <= MAX_LANE_M):
+            raise _fail(
+                spec, f"the junction between {a} and {b} is {gap:g} m long (its internal lane)"
+            )
 
     def jnode(junction) -> str:
         return junction_node(junction.getID())

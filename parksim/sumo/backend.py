@@ -38,7 +38,7 @@ from parksim.sumo.controller import decision_lead, open_sumo, step_length
 from parksim.sumo.netgen import NetMap, net_for, rerouter_xml
 from parksim.sumo.outputs import SumoOutputs, episode_label
 from parksim.sumo.traffic import Traffic, sumo_errors
-from parksim.sumo.user_net import UserNetMap, user_net_files
+from parksim.sumo.user_net import UserNetMap, check_loads, user_net_files
 
 REROUTE = "sumo-reroute"
 SEARCHER_TYPE = "ego"
@@ -67,6 +67,7 @@ def network_of(scenario: Scenario) -> tuple[NetMap | UserNetMap, Any]:
         from parksim.scenario.model import sumo_lot_for
 
         netmap = UserNetMap(sumo_lot_for(scenario.network))
+        check_loads(netmap)  # (once per files: the commands check it before any episode)
         return netmap, user_net_files(netmap)
     return NetMap(scenario.lot()), net_for(scenario)
 

@@ -103,16 +103,34 @@ def export_episode(
     """Run the episode and write the folder that replays it (refused if ``out`` holds files,
     unless ``copy_net`` is False: then only the demand and the ``.sumocfg`` are written, beside
     a net already there, as ``parksim build-nets`` does for ``sumo_nets/``)."""
-    from parksim.episode import run_episode
-    from parksim.sumo.backend import network_of
-
     folder = Path(out)
     if copy_net and os.path.lexists(folder) and (not folder.is_dir() or any(folder.iterdir())):
         raise ExportError(f"{folder}: exists and is not an empty folder; choose another --out")
     name = strategy or scenario.strategy
     emission = emission_class or scenario.episode.emission_class
+    created = not folder.exists()
+    try:  # before the episode runs: a folder that cannot be made is refused at once
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise ExportError(f"{folder}: cannot make the folder ({err.strerror or err})") from None
+    try:
+        return _export(scenario, seed, folder, name, emission, copy_net)
+    except BaseException:
+        if created and folder.is_dir() and not any(folder.iterdir()):
+            folder.rmdir()  # nothing was written: leave no empty folder behind
+        raise
+
+
+def _export(
+    scenario: Scenario, seed: int, folder: Path, name: str, emission: str, copy_net: bool
+) -> Export:
+    from parksim.episode import run_episode
+    from parksim.sumo.backend import network_of
+
     with tempfile.TemporaryDirectory(prefix="parksim-export-") as tmp:
-        outputs = SumoOutputs(Path(tmp), ("vehroutes",), ("--vehroute-output.last-route", "true"))
+        # positions to the millimetre: a car in a stall must depart where its area lets it
+        precise = ("--vehroute-output.last-route", "true", "--precision", "4")
+        outputs = SumoOutputs(Path(tmp), ("vehroutes",), precise)
         record = run_episode(
             scenario, name, seed, "sumo", sumo_output=outputs, emission_class=emission
         )
@@ -133,7 +151,6 @@ def export_episode(
             f"{scenario.source}: network: an export copies one additional file, got"
             f" {len(additional)}; merge its parkingArea files into one"
         )
-    folder.mkdir(parents=True, exist_ok=True)
     stem = scenario.name
     if not copy_net:
         return Export(folder, write_config(scenario, folder, seed, end, routes), record, count)

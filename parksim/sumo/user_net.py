@@ -204,11 +204,14 @@ def _cached(folder: Path, name: str, text: str) -> Path:
     holds exactly it (atomic: a concurrent writer writes the same text)."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:16]
     path = folder / f"{digest}.{name}"
-    if path.is_file() and not path.is_symlink() and path.read_text(encoding="utf-8") == text:
-        return path
-    staging = folder / f".{digest}.{os.getpid()}.tmp"
-    staging.write_text(text, encoding="utf-8")
-    staging.replace(path)
+    try:
+        if path.is_file() and not path.is_symlink() and path.read_text(encoding="utf-8") == text:
+            return path
+        staging = folder / f".{digest}.{os.getpid()}.tmp"
+        staging.write_text(text, encoding="utf-8")
+        staging.replace(path)
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError(f"{path}: cannot write a generated SUMO file there ({err})") from None
     return path
 
 
@@ -216,8 +219,15 @@ def cache_folder() -> Path:
     """This user's private folder for generated SUMO files (refused if anyone else could
     write there, or if it is a link: SUMO loads what it holds)."""
     folder = Path(tempfile.gettempdir()) / f"parksim-user-nets-{os.getuid()}"
-    folder.mkdir(mode=0o700, exist_ok=True)
-    info = folder.lstat()
+    if "," in str(folder):
+        raise InputError(
+            f"{folder}: SUMO takes no ',' in a file's path; set TMPDIR to a folder without one"
+        )
+    try:
+        folder.mkdir(mode=0o700, exist_ok=True)
+        info = folder.lstat()
+    except OSError as err:
+        raise InputError(f"{folder}: cannot keep generated SUMO files there ({err})") from None
     if (
         not stat.S_ISDIR(info.st_mode)
         or info.st_uid != os.getuid()

@@ -7,6 +7,7 @@ joined in the middle) and imported from OpenStreetMap; every run is real SUMO.
 from __future__ import annotations
 
 import dataclasses
+import re
 from pathlib import Path
 
 import pytest
@@ -313,6 +314,34 @@ def test_areas_of_several_places_are_split_and_run_alike(tmp_path, areas):
             lambda t: t.replace("<additional>", "<net>").replace("</additional>", "</net>"),
             "expected a <additional> file",
         ),
+        (
+            lambda t: t.replace(
+                "</parkingArea>", '<param key="outputFile" value="x"/></parkingArea>', 1
+            ),
+            "would make SUMO write a file",
+        ),
+        (
+            lambda t: t.replace("</additional>", '<space x="1" y="1"/></additional>'),
+            "not <parkingArea>",
+        ),
+        (
+            lambda t: t.replace(
+                'roadsideCapacity="0"', 'roadsideCapacity="0" acceptedBadges="r"', 1
+            ),
+            "no badges",
+        ),
+        (
+            lambda t: t.replace('roadsideCapacity="0"', 'roadsideCapacity="0" onRoad="true"', 1),
+            "onRoad",
+        ),
+        (lambda t: t.replace('lane="low_w_0"', 'lane="low_w_00"', 1), "not in the net"),
+        (
+            lambda t: t.replace(
+                "</additional>", f'<poi id="p" x="0" y="0" type="{"A" * 1_000_001}"/></additional>'
+            ),
+            "characters long",
+        ),
+        (lambda t: t.replace('id="pa_low_w_0"', 'id="pa&#10;x"', 1), "control characters"),
     ],
 )
 def test_bad_parking_areas_get_one_clear_line(tmp_path, specs, edit, message):
@@ -430,3 +459,93 @@ def test_a_lane_without_a_usable_length_is_refused(tmp_path, specs, value):
     refused = "lane low_w_0 has no finite, positive length|its lane is -?[0-9]+ m long"
     with pytest.raises(NetworkError, match=refused):
         read_sumo_lot(dataclasses.replace(specs["joined"], net=net))
+
+
+@pytest.mark.parametrize(
+    "edit,message",
+    [
+        (
+            lambda t: t.replace("</net>", '<param key="file" value="/tmp/x.xml"/></net>'),
+            "write a file",
+        ),
+        (
+            lambda t: re.sub(r'(<lane id="low_w_0"[^>]*speed=")[^"]*"', r'\g<1>0"', t, count=1),
+            "cars must move",
+        ),
+        (
+            lambda t: re.sub(
+                r'(<lane id="low_w_0"[^>]*length=")[^"]*"', r'\g<1>1e300"', t, count=1
+            ),
+            "more than a lot's",
+        ),
+    ],
+)
+def test_a_network_with_unusable_lanes_or_outputs_is_refused(tmp_path, specs, edit, message):
+    text = specs["joined"].net.read_text()
+    assert edit(text) != text
+    net = tmp_path / "bad.net.xml"
+    net.write_text(edit(text))
+    with pytest.raises(NetworkError, match=message) as err:
+        read_sumo_lot(dataclasses.replace(specs["joined"], net=net))
+    assert "\n" not in str(err.value)
+
+
+def test_a_gzipped_network_is_read(tmp_path, specs):
+    import gzip
+
+    net = tmp_path / "lot.net.xml.gz"
+    net.write_bytes(gzip.compress(specs["joined"].net.read_bytes()))
+    lot = read_sumo_lot(dataclasses.replace(specs["joined"], net=net)).lot
+    assert lot.n_spots == read_sumo_lot(specs["joined"]).lot.n_spots
+
+
+def test_an_export_of_split_areas_replays_in_sumo(tmp_path):
+    """The replay's cars depart in their stalls: positions to the millimetre (a 2-decimal
+    departPos lay past a split area's end, and SUMO refused the replay)."""
+    import subprocess
+
+    import sumolib
+
+    from parksim.sumo.export import export_episode
+
+    spec = handmade.build("l_lot", tmp_path / "lot", areas="roadside")
+    done = export_episode(on(spec), 0, tmp_path / "replay")
+    run = subprocess.run(
+        [sumolib.checkBinary("sumo"), "-c", str(done.config), "--no-step-log", "true"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert run.returncode == 0, run.stderr
+
+
+def test_an_export_to_a_folder_that_cannot_be_made_is_one_line(tmp_path, specs, capsys):
+    from parksim.cli import main
+
+    path = _write(tmp_path, specs["joined"])
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["export", str(path), "--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "cannot make the folder" in err and "\n" not in err
+
+
+def test_a_cache_folder_that_cannot_hold_generated_files_is_one_line(tmp_path, monkeypatch):
+    import os
+    import tempfile
+
+    from parksim.errors import InputError
+    from parksim.sumo.backend import network_of
+
+    scenario = on(handmade.build("l_lot", tmp_path / "lot", areas="roadside"))
+    comma = tmp_path / "a,b"
+    comma.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(comma))
+    with pytest.raises(InputError, match="no ',' in a file's path"):
+        network_of(scenario)
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    (plain / f"parksim-user-nets-{os.getuid()}").write_text("a file, not a folder")
+    monkeypatch.setattr(tempfile, "tempdir", str(plain))
+    with pytest.raises(InputError, match="cannot keep generated SUMO files there"):
+        network_of(scenario)
