@@ -299,11 +299,6 @@ class NetMap:
     def _edge_nodes(self) -> dict[str, tuple[tuple[str, float], ...]]:
         return {e.id: e.nodes for e in self.edge_specs}
 
-    def node_of_edge(self, edge: str) -> str | None:
-        """The first graph node on an edge; None for the roads outside and internal edges."""
-        nodes = self.edge_nodes(edge)
-        return nodes[0][0] if nodes else None
-
     @cached_property
     def all_areas(self) -> tuple[str, ...]:
         return tuple(a for s in self.lot.spots for a in self.areas_of_spot(s.id))

@@ -110,7 +110,11 @@ def test_moves_are_exactly_the_planners(name: str, scenario):
         if k < len(on_edge) - 1:
             assert lot.next_nodes(prev, here) == (on_edge[k + 1],), (prev, here)
             continue
-        reached = {netmap.node_of_edge(o.getID()) for o in edge.getOutgoing()} - {None}
+        reached = {
+            netmap.edge_nodes(o.getID())[0][0]
+            for o in edge.getOutgoing()
+            if netmap.edge_nodes(o.getID())
+        }
         assert reached == set(lot.next_nodes(prev, here)), (prev, here)
         assert edge.getFromNode().getID() not in {
             o.getToNode().getID() for o in edge.getOutgoing()
