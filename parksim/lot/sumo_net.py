@@ -21,9 +21,9 @@ The planner's graph is derived from the network with sumolib, keeping SUMO's ids
   lane back is a different node, so it is driven).
 - Lengths. A move's length is what SUMO drives: along the lanes, plus the junction's internal
   lane between two lanes (SUMO's own, read with the network's internal edges). Out of a
-  junction node the planner does not know which lane led in, so it takes the mean over them;
-  the SUMO backend follows the exact length (:meth:`parksim.sumo.user_net.UserNetMap.
-  move_length`).
+  junction node the planner values the move with the mean over the ways in; the exact length
+  of each way in is the lot's ``turn_lengths``, which both backends drive by
+  (:meth:`~parksim.lot.model.Lot.drive_length`).
 
 Bad networks raise :class:`NetworkError` (an input error: one line, exit code 2).
 """
@@ -95,7 +95,6 @@ class SumoLot:
     edge_nodes: dict[str, tuple[tuple[str, float], ...]] = field(repr=False)
     # edge -> the planner nodes along it, in driving order, with their lane positions
     edge_lengths: dict[str, float] = field(repr=False)  # the edges the car may drive
-    gaps: dict[tuple[str, str], float] = field(repr=False)  # junction lengths between edges
     shapes: dict[str, tuple[tuple[float, float], ...]] = field(repr=False)  # their lane 0
 
     def drive_shape(self, path: Iterable[str]) -> list[tuple[float, float]]:
@@ -278,6 +277,8 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
                 raise _fail(spec, f"the parking areas hold more than {MAX_PLACES} places")
             split = len(units) > 1
             for k, (start, stop, x, y, space, angle) in enumerate(units):
+                if split:  # to the millimetre, as the split area's file says
+                    start, stop = round(start, 3), round(stop, 3)
                 name = f"{area.id}#{k}" if split else str(area.id)
                 by_edge.setdefault(edge, []).append(
                     Place(
@@ -302,8 +303,10 @@ def _read_places(spec: NetworkSpec, net) -> dict[str, list[Place]]:
             f"parking area {twice!r} is named twice: split into places, an area of several is"
             " named <area>#k, which another area already is",
         )
-    for places in by_edge.values():
-        places.sort(key=lambda p: (p.pos, p.area))
+    for places in by_edge.values():  # along the lane; at one position, in the file's order
+        places.sort(
+            key=lambda p: (p.pos, p.source, int(p.area.rsplit("#", 1)[1]) if p.split else 0)
+        )
     return by_edge
 
 
@@ -342,17 +345,18 @@ ADDITIONAL_ROOTS = frozenset({"additional", "add", "routes"})
 
 
 PARENTS = {"space": "parkingArea"}  # an element SUMO reads only inside another
-FILE_WORDS = ("file", "output", "log", "dest")  # a <param> whose key names a file SUMO writes
+FILE_KEYS = ("file", "output", "dest", "log")  # a <param> key naming a file SUMO writes
+# (an actuated traffic light's "file"; also any key ending in "file"/"output": "outputFile")
 MAX_ATTRIBUTE_CHARS = 1_000_000  # a longer value (a shape of millions of points) is refused
 CHUNK_BYTES = 16 * 2**20  # the XML parser is fed this much at once (few re-scans of a token)
 
 
-def _local(tag: str) -> str:
+def local_tag(tag: str) -> str:
     """A tag without its XML namespace (SUMO reads ``{ns}edge`` as ``edge``)."""
     return tag.rsplit("}", 1)[-1]
 
 
-def _open_xml(path: Path):
+def open_xml(path: Path):
     """The file's bytes, uncompressed if gzipped (SUMO reads ``.xml.gz`` too)."""
     import gzip
 
@@ -373,7 +377,7 @@ def _check_elements(spec: NetworkSpec, path: Path, network: bool) -> None:
     stack: list[str] = []
 
     def check(element) -> None:
-        tag = _local(element.tag)
+        tag = local_tag(element.tag)
         where = f"{path.name}: <{tag} id={element.get('id', '')!r}>"
         if not stack:
             if tag not in ({"net"} if network else ADDITIONAL_ROOTS):
@@ -393,7 +397,8 @@ def _check_elements(spec: NetworkSpec, path: Path, network: bool) -> None:
             )
         elif tag in PARENTS and stack[-1] != PARENTS[tag]:
             raise _fail(spec, f"{where} stands inside <{stack[-1]}>, not <{PARENTS[tag]}>")
-        if tag == "param" and any(w in str(element.get("key", "")).lower() for w in FILE_WORDS):
+        key = str(element.get("key", "")).lower()
+        if tag == "param" and (key in FILE_KEYS or key.endswith(("file", "output"))):
             raise _fail(
                 spec,
                 f"{where}: param {element.get('key')!r} would make SUMO write a file; parksim"
@@ -403,24 +408,30 @@ def _check_elements(spec: NetworkSpec, path: Path, network: bool) -> None:
             if len(value) > MAX_ATTRIBUTE_CHARS:
                 raise _fail(
                     spec,
-                    f"{where}: {_local(name)} is {len(value)} characters long, more than the"
+                    f"{where}: {local_tag(name)} is {len(value)} characters long, more than the"
                     f" {MAX_ATTRIBUTE_CHARS} parksim reads",
                 )
 
     parser: ET.XMLPullParser = ET.XMLPullParser(events=("start", "end"))
+    root: ET.Element | None = None
+    read = 0
     try:
-        with _open_xml(path) as stream:
+        with open_xml(path) as stream:
             while chunk := stream.read(CHUNK_BYTES):
+                read += len(chunk)
+                if read > MAX_FILE_BYTES:  # (a gzipped file is counted unpacked)
+                    raise _fail(spec, f"{path.name} holds more than {MAX_FILE_BYTES / 1e6:.0f} MB")
                 parser.feed(chunk)
                 for item in parser.read_events():
                     event, element = cast("tuple[str, ET.Element]", item)  # start/end only
                     if event == "start":
                         check(element)
-                        stack.append(_local(element.tag))
+                        root = element if root is None else root
+                        stack.append(local_tag(element.tag))
                     else:
                         stack.pop()
-                        if len(stack) <= 1:
-                            element.clear()
+                        if len(stack) == 1 and root is not None:
+                            root.clear()  # done with that element: keep no tree in memory
             parser.close()
     except ET.ParseError as err:
         raise _fail(spec, f"cannot read {path.name}: {err}") from None
@@ -496,14 +507,23 @@ def _reachable(start) -> set[str]:
 
 
 def junction_gap(net, a, b) -> float:
-    """What a car drives between lane ``a``'s end and lane ``b``'s start: the junction's
-    internal lane (the shortest, over the lanes that connect them); nothing in a network
-    without internal links, where SUMO moves a car straight from one lane onto the next."""
-    connections = a.getConnections(b)
-    if not connections:
-        return math.dist(a.getLane(0).getShape()[-1], b.getLane(0).getShape()[0])
-    path, length = net.getInternalPath(connections)
-    return 0.0 if path is None else float(length)
+    """What a car drives between edge ``a``'s end and edge ``b``'s start: the internal lanes of
+    the connection it takes, the rightmost one cars may use (SUMO keeps a car right); nothing
+    in a network without internal links, where SUMO moves a car straight onto the next lane."""
+    usable = [
+        c
+        for c in a.getConnections(b)
+        if c.getFromLane().allows(VEHICLE_CLASS) and c.getToLane().allows(VEHICLE_CLASS)
+    ]
+    if not usable:
+        return 0.0
+    taken = min(usable, key=lambda c: (c.getFromLane().getIndex(), c.getToLane().getIndex()))
+    length, via = 0.0, taken.getViaLaneID()
+    while via:
+        lane = net.getLane(via)
+        length += lane.getLength()
+        via = lane.getOutgoing()[0].getViaLaneID() if lane.getOutgoing() else ""
+    return length
 
 
 def _is_uturn(a, b) -> bool:
@@ -693,7 +713,9 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
             continue
         a, b = add_junction(e.getFromNode()), add_junction(e.getToNode())
         edge_nodes[eid] = [(b, e.getLength())]  # driven by SUMO's choice, if not by the planner's
-        if eid == spec.entrance and not any(after == eid for _, after in gaps):
+        if eid == spec.entrance and not any(
+            after == eid and before != spec.exit for before, after in gaps
+        ):
             continue  # only driven to arrive (else a way through the lot like any other)
         length = gap_into(eid) + e.getLength()
         if (a, b) in move_edges and lengths[(a, b)] <= length:
@@ -744,7 +766,6 @@ def _build(spec, net, places, reached, bounds) -> SumoLot:
         move_edges=move_edges,
         edge_nodes={eid: tuple(v) for eid, v in edge_nodes.items()},
         edge_lengths={eid: e.getLength() for eid, e in edges.items()},
-        gaps=gaps,
         shapes={
             eid: tuple((float(x), float(y)) for x, y, *_ in e.getLane(0).getShape())
             for eid, e in edges.items()

@@ -161,8 +161,7 @@ class TrafficSettings:
     step_length: float = knob(
         "float",
         0.5,
-        "SUMO: simulation step (s); on a network read from files halved as needed so that its"
-        " shortest edge is at least 2 x speed x step long (SUMO refuses steps under 1 ms).",
+        "SUMO: simulation step (s) (SUMO refuses steps under 1 ms).",
         minimum=MIN_STEP_S,
         maximum=MAX_STEP_S,
     )

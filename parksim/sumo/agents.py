@@ -313,7 +313,7 @@ class PlannerAgent(SumoAgent):
                 continue
             if decision.next is not None:
                 ahead = self.netmap.move_edges(knowledge.here, decision.next)
-                self._plan_move(knowledge.here, decision.next, ahead)
+                self._plan_move(knowledge.prev, knowledge.here, decision.next, ahead)
                 self.knowledge, self.expected = knowledge, decision.next
                 return
             # the lap is complete without parking; in a frozen lot, or where no new lap can
@@ -339,17 +339,16 @@ class PlannerAgent(SumoAgent):
             " (a livelock)"
         )
 
-    def _plan_move(self, here: str, nxt: str, ahead: list[str]) -> None:
+    def _plan_move(self, prev: str | None, here: str, nxt: str, ahead: list[str]) -> None:
         """Extend the route by the edges to ``nxt`` (none along an edge) and note the odometer
         at which the vehicle is there: what SUMO drives from here."""
-        edge = self.node_edge
         if ahead:
             veh, vid = self.api.vehicle, self.vehicle
             route = veh.getRoute(vid)
             index = max(veh.getRouteIndex(vid), 0)
             veh.setRoute(vid, [*route[index:], *ahead])
             self.node_edge = ahead[-1]
-        self.expected_at = self.node_at + self.netmap.move_length(here, nxt, edge, ahead)
+        self.expected_at = self.node_at + self.netmap.move_length(prev, here, nxt)
 
     def _follow_positions(self, elapsed: float) -> None:
         """Arrive at every node the odometer has come within the decision lead of."""
@@ -468,12 +467,15 @@ class RerouteAgent(SumoAgent):
         self._passed_on_edge = 0  # nodes of the current edge passed
 
     def _reached(self, edge: str) -> list[str]:
-        """The nodes reached since the last step: those of the edges left and of this one that
-        the vehicle's front has passed."""
+        """The nodes reached since the last step: those of the edges left (and of any edge too
+        short to be seen on between two steps, read off the route) and of this one that the
+        vehicle's front has passed."""
         reached: list[str] = []
         if edge != self.last_edge:
             left = self.netmap.edge_nodes(self.last_edge)[self._passed_on_edge :]
             reached += [n for n, _ in left]
+            for skipped in self._skipped(edge):
+                reached += [n for n, _ in self.netmap.edge_nodes(skipped)]
             self.last_edge, self._passed_on_edge = edge, 0
         nodes = self.netmap.edge_nodes(edge)
         position = self.api.vehicle.getLanePosition(self.vehicle)
@@ -482,6 +484,17 @@ class RerouteAgent(SumoAgent):
             reached.append(nodes[self._passed_on_edge][0])
             self._passed_on_edge += 1
         return reached
+
+    def _skipped(self, edge: str) -> list[str]:
+        """Edges of the route between the last edge seen and ``edge``, driven within a step."""
+        veh, vid = self.api.vehicle, self.vehicle
+        route, index = veh.getRoute(vid), veh.getRouteIndex(vid)
+        if not 0 <= index < len(route) or route[index] != edge:
+            return []
+        for back in range(index - 1, -1, -1):
+            if route[back] == self.last_edge:
+                return list(route[back + 1 : index])
+        return []  # the route was replaced (a reroute) since: nothing known to be skipped
 
     def _follow_target(self) -> None:
         """Book the spot SUMO's rerouter heads for now, as a planner's car books its own, so

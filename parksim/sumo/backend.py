@@ -263,7 +263,7 @@ class SumoBackend:
         ctx = scenario.context(solver)
         lot = ctx.lot
         netmap, files = network_of(scenario)
-        dt = step_length(scenario, netmap)
+        dt = step_length(scenario)
         door = door_xy(netmap, ctx.costs.target_point)
         free_spots = draw_free_spots(lot, scenario.occupancy, seed)
         taken = [s.id for s in lot.spots if s.id not in free_spots]

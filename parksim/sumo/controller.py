@@ -15,8 +15,8 @@ from pathlib import Path
 
 from parksim.errors import InputError
 from parksim.scenario import Scenario
-from parksim.sumo.netgen import NetFiles, NetMap
-from parksim.sumo.user_net import UserNetFiles, UserNetMap
+from parksim.sumo.netgen import NetFiles
+from parksim.sumo.user_net import UserNetFiles
 
 DECEL = 4.5  # m/s^2: the deceleration of SUMO's DEFAULT_VEHTYPE, which the ego copies
 LEAD_MARGIN = 0.5  # m, beyond the braking distance and one step
@@ -26,16 +26,11 @@ class SumoUnavailable(InputError):
     """SUMO cannot be started as asked (e.g. the GUI without a display): bad input to the CLI."""
 
 
-def step_length(scenario: Scenario, netmap: NetMap | UserNetMap) -> float:
-    """The scenario's step, halved on a user's network until its shortest edge with planner
-    nodes is at least 2 x speed x step long: SUMO may skip a shorter edge between two steps
-    (SUMO_NOTES gotcha 2), and the ``sumo-reroute`` car senses the places of the edges it is
-    seen on. A generated grid needs none of that (its aisles are whole edges)."""
-    dt = scenario.traffic.step_length
-    speed = scenario.episode.speed_mps
-    while 2 * speed * dt > netmap.shortest_edge + 1e-9 and dt > 0.01:
-        dt /= 2
-    return dt
+def step_length(scenario: Scenario) -> float:
+    """The scenario's step: every searching car follows its odometer (a planner's, from node
+    to node; ``sumo-reroute``'s, edge by edge along its route), so no edge is too short for it
+    (SUMO_NOTES gotcha 2 needs no smaller step)."""
+    return scenario.traffic.step_length
 
 
 def decision_lead(speed: float, dt: float) -> float:

@@ -162,12 +162,11 @@ def _export(
 
 def write_config(scenario: Scenario, folder: Path, seed: int, end: float, routes: str) -> Path:
     """The demand file and the ``.sumocfg`` that runs it on the folder's net."""
-    from parksim.sumo.backend import network_of
     from parksim.sumo.controller import step_length
 
     stem = scenario.name
     (folder / f"{stem}.rou.xml").write_text(routes, encoding="utf-8")
-    dt = step_length(scenario, network_of(scenario)[0])
+    dt = step_length(scenario)
     config = folder / f"{stem}.sumocfg"
     additional = [f"{stem}.add.xml", f"{stem}.rerouter.add.xml"]
     config.write_text(sumocfg(stem, additional, dt, seed, end + AFTER_THE_END_S), encoding="utf-8")

@@ -50,7 +50,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import re
 import shutil
 import subprocess
@@ -162,7 +161,6 @@ class NetMap:
 
     lot: Lot
     twins = True  # two parking areas per spot, one per heading
-    shortest_edge = math.inf  # every move is the graph's length: no edge is ever skipped
     entrance_edge = "entrance"
     leave_edge = "leave"
     exit_edges = (EXIT_LINK, "leave")  # the ways out through the gate
@@ -224,7 +222,7 @@ class NetMap:
         sx, sy = self.scale
         return float(((nb.x - na.x) * sx) ** 2 + ((nb.y - na.y) * sy) ** 2) ** 0.5
 
-    def move_length(self, here: str, nxt: str, edge: str, ahead: list[str]) -> float:
+    def move_length(self, prev: str | None, here: str, nxt: str) -> float:
         """What SUMO drives for the move: the graph's length (the net has no junction gaps)."""
         return self.length(here, nxt)
 

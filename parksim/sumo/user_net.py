@@ -23,11 +23,12 @@ import tempfile
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
+from xml.etree import ElementTree as ET
 from xml.sax.saxutils import quoteattr
 
 from parksim.errors import InputError
 from parksim.lot import Lot, Spot
-from parksim.lot.sumo_net import Place, SumoLot
+from parksim.lot.sumo_net import Place, SumoLot, local_tag, open_xml
 
 LOAD_TIMEOUT_S = 300.0  # loading a network SUMO takes longer for is refused
 
@@ -55,13 +56,6 @@ class UserNetMap:
     def exit_edges(self) -> tuple[str, ...]:
         return (self.source.spec.exit,)
 
-    @cached_property
-    def shortest_edge(self) -> float:
-        """The shortest edge with planner nodes: SUMO may skip an edge shorter than a step's
-        drive (SUMO_NOTES gotcha 2), and ``sumo-reroute``'s car senses by the edges it is on."""
-        lengths = self.source.edge_lengths
-        return min(lengths[e] for e in self.source.edge_nodes)
-
     def to_sumo(self, point: tuple[float, float]) -> tuple[float, float]:
         """Lot coordinates are the network's own."""
         return (float(point[0]), float(point[1]))
@@ -71,27 +65,11 @@ class UserNetMap:
         """The planner nodes along ``edge`` in driving order, with their lane positions."""
         return self.source.edge_nodes.get(edge, ())
 
-    def position(self, nid: str, edge: str) -> float:
-        """The lane position of a planner node on ``edge`` (the entrance: its edge's end)."""
-        if nid == self.lot.entrance.id and edge == self.entrance_edge:
-            return self.source.edge_lengths[edge]
-        for node, pos in self.edge_nodes(edge):
-            if node == nid:
-                return pos
-        raise KeyError(f"{nid} is not on {edge}")
-
-    def move_length(self, here: str, nxt: str, edge: str, ahead: list[str]) -> float:
-        """What SUMO drives from ``here`` on ``edge`` through the edges ``ahead`` to ``nxt``:
-        exact, with the internal lane of each junction crossed (the planner's length of the
-        move takes the mean over the lanes leading in)."""
-        if not ahead:
-            return self.position(nxt, edge) - self.position(here, edge)
-        lengths, gaps = self.source.edge_lengths, self.source.gaps
-        run = lengths[edge] - self.position(here, edge)
-        for before, after in zip([edge, *ahead], ahead, strict=False):
-            run += gaps[(before, after)]
-        run += sum(lengths[e] for e in ahead[:-1])
-        return run + self.position(nxt, ahead[-1])
+    def move_length(self, prev: str | None, here: str, nxt: str) -> float:
+        """What SUMO drives for the move, having come from ``prev``: the lot's driven length,
+        exact (the junction's internal lane of the way in, which the planner's one length per
+        move averages)."""
+        return self.lot.drive_length(prev, here, nxt)
 
     def move_edges(self, prev: str, nid: str) -> list[str]:
         """SUMO edges to drive after the one holding ``prev`` to arrive at ``nid``."""
@@ -164,38 +142,38 @@ def _rerouter_xml(netmap: UserNetMap) -> str:
 
 def _split_areas(path: Path, places: list[Place]) -> str:
     """The additional file at ``path`` with each area of several places split into areas of
-    one place each (its attributes kept, its stretch of the lane and its own ``<space>``)."""
+    one place each: its attributes and children kept, its stretch of the lane, and its own
+    ``<space>`` (copied whole) or one roadside place."""
+    import copy
     import xml.etree.ElementTree as ET
 
-    tree = ET.parse(path)
-    root = tree.getroot()
+    with open_xml(path) as stream:
+        root = ET.parse(stream).getroot()
     by_source: dict[str, list[Place]] = {}
     for place in places:
         by_source.setdefault(place.source, []).append(place)
     for index, element in reversed(list(enumerate(root))):
-        if element.tag != "parkingArea" or element.get("id") not in by_source:
+        if local_tag(element.tag) != "parkingArea" or element.get("id") not in by_source:
             continue
         root.remove(element)
         ordered = sorted(
             by_source[element.get("id", "")], key=lambda p: int(p.area.rsplit("#", 1)[1])
         )
-        for offset, place in enumerate(ordered):
-            one = ET.Element("parkingArea", dict(element.attrib))
+        spaces = [c for c in element if local_tag(c.tag) == "space"]
+        roadside = sum(1 for p in ordered if not p.space)  # the roadside places come first
+        for k, place in enumerate(ordered):
+            one = ET.Element(element.tag, dict(element.attrib))
             one.set("id", place.area)
             one.set("startPos", f"{place.start:.3f}")
             one.set("endPos", f"{place.pos:.3f}")
-            if not place.space:
-                one.set("roadsideCapacity", "1")
-            else:
-                one.set("roadsideCapacity", "0")
-                space = ET.SubElement(one, "space", {"x": f"{place.x:.3f}", "y": f"{place.y:.3f}"})
-                if place.angle is not None:
-                    space.set("angle", f"{place.angle:g}")
+            one.set("roadsideCapacity", "0" if place.space else "1")
+            if place.space:
+                one.append(copy.deepcopy(spaces[k - roadside]))
             for child in element:
-                if child.tag != "space":
-                    one.append(child)
+                if local_tag(child.tag) != "space":
+                    one.append(copy.deepcopy(child))
             one.tail = element.tail
-            root.insert(index + offset, one)
+            root.insert(index + k, one)
     return ET.tostring(root, encoding="unicode") + "\n"
 
 
@@ -207,9 +185,10 @@ def _cached(folder: Path, name: str, text: str) -> Path:
     try:
         if path.is_file() and not path.is_symlink() and path.read_text(encoding="utf-8") == text:
             return path
-        staging = folder / f".{digest}.{os.getpid()}.tmp"
-        staging.write_text(text, encoding="utf-8")
-        staging.replace(path)
+        handle, staging = tempfile.mkstemp(dir=folder, prefix=f".{digest}.", suffix=".tmp")
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(text)
+        os.replace(staging, path)
     except (OSError, UnicodeDecodeError) as err:
         raise InputError(f"{path}: cannot write a generated SUMO file there ({err})") from None
     return path
@@ -251,8 +230,13 @@ def user_net_files(netmap: UserNetMap) -> UserNetFiles:
         names = _areas_in(path)
         mine = [p for p in split if p.source in names]
         if mine:
-            text = _split_areas(path, mine)
-            additional.append(_cached(folder, path.name, text))
+            try:
+                text = _split_areas(path, mine)
+            except (OSError, ET.ParseError) as err:
+                raise InputError(
+                    f"{path.name}: cannot read it to split its areas ({err})"
+                ) from None
+            additional.append(_cached(folder, path.name.removesuffix(".gz"), text))
         else:
             additional.append(path)
     rerouter = _cached(folder, "rerouter.add.xml", _rerouter_xml(netmap))
@@ -299,5 +283,7 @@ def check_loads(netmap: UserNetMap) -> None:
         problem = _load_problem(files.net, files.additional, stamp)
     except subprocess.TimeoutExpired:
         problem = f"it took over {LOAD_TIMEOUT_S:g} s to load"
+    except OSError as err:  # no sumo binary to run
+        raise InputError(f"cannot run SUMO to check {files.net.name}: {err}") from None
     if problem is not None:
         raise InputError(f"{netmap.source.spec.net.name}: SUMO does not load it: {problem}")

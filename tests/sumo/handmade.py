@@ -107,7 +107,7 @@ ISLAND_LOT = {
 }
 
 
-def _plain(lot: dict, folder: Path, name: str) -> tuple[Path, Path]:
+def _plain(lot: dict, folder: Path, name: str, lanes: int = 1) -> tuple[Path, Path]:
     nod, edg = folder / f"{name}.nod.xml", folder / f"{name}.edg.xml"
     nodes = "".join(
         f'  <node id="{n}" x="{x}" y="{y}" type="priority"/>\n'
@@ -115,7 +115,7 @@ def _plain(lot: dict, folder: Path, name: str) -> tuple[Path, Path]:
     )
     nod.write_text(f"<nodes>\n{nodes}</nodes>\n")
     edges = "".join(
-        f'  <edge id="{e}" from="{a}" to="{b}" numLanes="1" speed="13.89"/>\n'
+        f'  <edge id="{e}" from="{a}" to="{b}" numLanes="{lanes}" speed="13.89"/>\n'
         for e, a, b in lot["edges"]
     )
     edg.write_text(f"<edges>\n{edges}</edges>\n")
@@ -158,12 +158,15 @@ def _areas(lot: dict, net_file: Path, areas: str = "single") -> str:
     return "\n".join(lines) + "\n"
 
 
-def build(name: str, folder: Path, lot: dict | None = None, areas: str = "single") -> NetworkSpec:
+def build(
+    name: str, folder: Path, lot: dict | None = None, areas: str = "single", lanes: int = 1
+) -> NetworkSpec:
     """Write the lot's net and parking areas into ``folder``; the network spec naming them
-    (``areas``: how places are grouped into parking areas, see :func:`_areas`)."""
+    (``areas``: how places are grouped into parking areas, see :func:`_areas`; ``lanes``:
+    lanes per edge, the places on the rightmost)."""
     lot = LOTS[name] if lot is None else lot
     folder.mkdir(parents=True, exist_ok=True)
-    nod, edg = _plain(lot, folder, name)
+    nod, edg = _plain(lot, folder, name, lanes)
     net_file = folder / f"{name}.net.xml"
     subprocess.run(
         [

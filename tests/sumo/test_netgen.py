@@ -91,7 +91,7 @@ def test_net_matches_the_lot(name: str, scenario):
             left_of_lane = (y > lane_y) == (heading == "e")
             assert (area.lefthand == "true") == left_of_lane
     # the ego follows its odometer: the scenario's step, however short the edges
-    assert step_length(sc, netmap) == sc.traffic.step_length
+    assert step_length(sc) == sc.traffic.step_length
 
 
 @pytest.mark.parametrize("name", SCENARIO_NAMES)

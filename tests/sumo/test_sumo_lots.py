@@ -549,3 +549,83 @@ def test_a_cache_folder_that_cannot_hold_generated_files_is_one_line(tmp_path, m
     monkeypatch.setattr(tempfile, "tempdir", str(plain))
     with pytest.raises(InputError, match="cannot keep generated SUMO files there"):
         network_of(scenario)
+
+
+@pytest.mark.parametrize("lot_name", ["l_lot", "joined"])
+def test_two_lane_roads_drive_alike(tmp_path, lot_name):
+    """On roads of two lanes the car keeps right through a junction: its internal lane, not the
+    shortest of the junction's, is the length both backends drive (5 m apart before)."""
+    scenario = on(handmade.build(lot_name, tmp_path / lot_name, lanes=2))
+    for seed in (0, 1):
+        for strategy in ("guarded", "prudent", "oracle"):
+            graph = run_episode(scenario, strategy, seed, "graph")
+            sumo = run_episode(scenario, strategy, seed, "sumo", traffic=False)
+            assert sumo.error == "" and (sumo.parked_spot, sumo.path) == (
+                graph.parked_spot,
+                graph.path,
+            )
+            assert sumo.drive_m == pytest.approx(graph.drive_m, abs=0.05), strategy
+
+
+def test_a_gzipped_additional_with_areas_to_split_runs_on_sumo(tmp_path):
+    import gzip
+
+    spec = handmade.build("l_lot", tmp_path / "lot", areas="spaces")
+    (add,) = spec.additional
+    packed = add.with_name(add.name + ".gz")
+    packed.write_bytes(gzip.compress(add.read_bytes()))
+    scenario = on(dataclasses.replace(spec, additional=(packed,)))
+    graph = run_episode(scenario, "guarded", 0, "graph")
+    sumo = run_episode(scenario, "guarded", 0, "sumo", traffic=False)
+    assert sumo.error == "" and (sumo.parked_spot, sumo.path) == (graph.parked_spot, graph.path)
+
+
+def test_places_at_one_position_are_nodes_in_file_order(tmp_path):
+    """Two <space>s facing each other across the lane project to one lane position: two
+    nodes, in the file's order, each its own area in SUMO."""
+    spec = handmade.build("l_lot", tmp_path / "lot", areas="spaces")
+    (add,) = spec.additional
+    text = add.read_text()
+    first = text.index("<space ")
+    twin = text[first : text.index("/>", first) + 2]
+    add.write_text(text.replace(twin, twin + twin, 1))
+    scenario = on(spec)
+    lot = scenario.lot()
+    (aisle,) = [a for a in lot.aisles if a.ends[0] == ":a"]
+    assert aisle.nodes[:3] == tuple(f"south@pa_south#{k}" for k in range(3))
+    assert lot.edge_length(aisle.nodes[0], aisle.nodes[1]) == pytest.approx(0.0, abs=0.01)
+    for strategy in ("guarded", "oracle"):
+        graph = run_episode(scenario, strategy, 0, "graph")
+        sumo = run_episode(scenario, strategy, 0, "sumo", traffic=False)
+        assert sumo.error == "" and (sumo.parked_spot, sumo.path) == (graph.parked_spot, graph.path)
+
+
+def test_params_that_name_no_file_are_read(tmp_path, specs):
+    (add,) = specs["joined"].additional
+    kept = tmp_path / "params.add.xml"
+    params = '<param key="destination:lanes" value="x"/><param key="technology" value="y"/>'
+    kept.write_text(add.read_text().replace("</parkingArea>", f"{params}</parkingArea>", 1))
+    lot = read_sumo_lot(dataclasses.replace(specs["joined"], additional=(kept,))).lot
+    assert lot.n_spots == sum(handmade.JOINED_LOT["parking"].values())
+
+
+def test_a_cache_folder_others_can_write_or_a_link_is_refused(tmp_path, monkeypatch):
+    import os
+    import tempfile
+
+    from parksim.errors import InputError
+    from parksim.sumo.user_net import cache_folder
+
+    shared = tmp_path / "shared"
+    shared.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(shared))
+    (shared / f"parksim-user-nets-{os.getuid()}").mkdir(mode=0o777)
+    os.chmod(shared / f"parksim-user-nets-{os.getuid()}", 0o777)
+    with pytest.raises(InputError, match="not a folder only this user can write"):
+        cache_folder()
+    linked = tmp_path / "linked"
+    linked.mkdir()
+    (linked / f"parksim-user-nets-{os.getuid()}").symlink_to(tmp_path)
+    monkeypatch.setattr(tempfile, "tempdir", str(linked))
+    with pytest.raises(InputError, match="not a folder only this user can write"):
+        cache_folder()

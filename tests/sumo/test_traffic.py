@@ -10,7 +10,6 @@ import pytest
 from parksim.episode import run_episode
 from parksim.sumo.controller import SumoUnavailable, step_length
 from parksim.sumo.episode import run_sumo_episode
-from parksim.sumo.netgen import NetMap
 
 pytestmark = pytest.mark.sumo
 
@@ -187,7 +186,7 @@ def take_the_spot_at_entry(log: list):
 
 
 def sumo_step(sc) -> float:
-    return step_length(sc, NetMap(sc.lot()))
+    return step_length(sc)
 
 
 def first_lap_end_s(log: list) -> float:
