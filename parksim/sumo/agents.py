@@ -86,7 +86,7 @@ class SumoAgent:
         self.start_time = 0.0
         self.odo0 = 0.0
         self.gate: float | None = None  # the odometer at the gate, until the vehicle passes it
-        self.last_edge = self.netmap.entrance_edge
+        self.last_edge = self.netmap.entrance_edge  # the last edge seen on (sumo-reroute)
         self.node_edge = self.netmap.entrance_edge  # the edge that holds the node it is at
         self.node_at = 0.0  # the odometer at that node
         self.expected_at = math.inf  # the odometer at the node it heads for
@@ -353,9 +353,6 @@ class PlannerAgent(SumoAgent):
     def _follow_positions(self, elapsed: float) -> None:
         """Arrive at every node the odometer has come within the decision lead of."""
         odometer = self.api.vehicle.getDistance(self.vehicle)
-        edge = self.api.vehicle.getRoadID(self.vehicle)
-        if edge and not edge.startswith(":"):
-            self.last_edge = edge
         for _ in range(DECISION_LIMIT):
             if self.expected is None or odometer + self.world.lead < self.expected_at:
                 return
@@ -372,7 +369,7 @@ class PlannerAgent(SumoAgent):
         log, veh, vid = self.log, self.api.vehicle, self.vehicle
         if not self.world.on_net(vid):
             if not self.world.removes_gridlocked:
-                raise RuntimeError(f"{vid} left the network on {self.last_edge}")
+                raise RuntimeError(f"{vid} left the network after {self.node_edge}")
             # SUMO took it off, stuck in a gridlock: it gave up, having driven to its last node
             log.finish("no_spot", now - self.start_time, max(0.0, self.node_at - self.odo0))
             return

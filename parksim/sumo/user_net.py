@@ -227,7 +227,7 @@ def user_net_files(netmap: UserNetMap) -> UserNetFiles:
     split = [p for p in netmap.source.places.values() if p.split]
     additional = []
     for path in spec.additional:
-        names = _areas_in(path)
+        names = _areas_in(path) if split else set()  # (nothing to split: nothing to read)
         mine = [p for p in split if p.source in names]
         if mine:
             try:
