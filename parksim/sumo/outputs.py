@@ -114,6 +114,9 @@ _ATTRIBUTE = re.compile(r'(?P<key>\w+)="(?P<value>[^"]*)"')
 _SECTION_LINE = re.compile(r"\s*<(?P<section>[\w-]+)>\s*")
 
 
+STREAMS = ("stdout", "stderr", "-")  # output names SUMO reads as its own streams
+
+
 @lru_cache(maxsize=1)
 def sumo_options() -> dict[str, OptionInfo]:
     """Every name SUMO answers to (long names and synonyms, one-letter ones included) -> its
@@ -176,6 +179,20 @@ def _options_named(tokens: Sequence[str], where: str) -> list[tuple[str, str | N
                 if info.takes_value or tokens[i].lower() in ("true", "false", "on", "off"):
                     given, i = tokens[i], i + 1
             found.append((info.name, given))
+            if (
+                info.name.startswith("save-")
+                and not info.writes_file
+                and info.name not in CONTROLLED
+            ):
+                raise SumoOutputError(
+                    f"{where}: --{info.name} makes SUMO write files parksim cannot place (saved"
+                    " states go to the working folder, under any name): not supported"
+                )
+            if info.writes_file and given is not None and given.lower() in STREAMS:
+                raise SumoOutputError(
+                    f"{where}: --{info.name} {given}: SUMO would write into parksim's own"
+                    " output; name a plain file (it is written into the output folder)"
+                )
             if info.unplaceable:
                 raise SumoOutputError(
                     f"{where}: --{info.name} writes a file outside the output folder (SUMO"

@@ -81,3 +81,20 @@ def test_the_options_parksim_sets_are_refused_short_or_long():
         sumo_outputs("out", "tripinfo", "--tripinfo-output t.xml")
     with pytest.raises(SumoOutputError, match="unknown output 'trips'"):
         sumo_outputs("out", "trips")
+
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        ("--save-state.times 10", "saved states go to the working folder"),
+        ("--save-state.period 5 --save-state.suffix /../../x.xml", "cannot place"),
+        ("--tripinfo-output stdout", "into parksim's own output"),
+        ("--summary-output stderr", "into parksim's own output"),
+    ],
+)
+def test_sumo_args_that_write_where_parksim_cannot_place_are_refused(args, message):
+    from parksim.sumo.outputs import SumoOutputError, parse_sumo_args
+
+    with pytest.raises(SumoOutputError, match=message) as err:
+        parse_sumo_args(args)
+    assert "\n" not in str(err.value)
