@@ -215,7 +215,9 @@ class SumoWorld:
         self.api.vehicle.setSpeedFactor(vehicle, 1.0)
 
 
-def tuned_rerouter(scenario: Scenario, netmap: NetMap, stack: ExitStack) -> bool | Path:
+def tuned_rerouter(
+    scenario: Scenario, netmap: NetMap | UserNetMap, stack: ExitStack
+) -> bool | Path:
     """The rerouter file of a ``sumo-reroute`` run: the net's own (True), or one written for
     this run (in a folder removed with it) when the scenario makes the areas visible."""
     if not reroute.visible(scenario.reroute):

@@ -57,7 +57,7 @@ import tempfile
 from dataclasses import asdict, dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 from xml.sax.saxutils import quoteattr
 
 from parksim.lot import Lot
@@ -427,7 +427,17 @@ def _parking_areas(netmap: NetMap) -> str:
     return "\n".join(lines) + "\n"
 
 
-def rerouter_xml(netmap: NetMap, visible: bool = False) -> str:
+class ReroutedMap(Protocol):
+    """What a rerouter is written from: a generated grid's map or a user's network's."""
+
+    @property
+    def node_edges(self) -> tuple[str, ...]: ...
+
+    @property
+    def all_areas(self) -> tuple[str, ...]: ...
+
+
+def rerouter_xml(netmap: ReroutedMap, visible: bool = False) -> str:
     """The rerouter of the ``sumo-reroute`` baseline over every area; ``visible``: its
     occupancy is known from anywhere (a sign), not only once the vehicle is on its edge."""
     edges = " ".join(netmap.node_edges)

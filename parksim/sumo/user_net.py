@@ -24,11 +24,11 @@ from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
 from xml.etree import ElementTree as ET
-from xml.sax.saxutils import quoteattr
 
 from parksim.errors import InputError
 from parksim.lot import Lot, Spot
 from parksim.lot.sumo_net import Place, SumoLot, local_tag, open_xml
+from parksim.sumo.netgen import rerouter_xml
 
 LOAD_TIMEOUT_S = 300.0  # loading a network SUMO takes longer for is refused
 
@@ -125,19 +125,6 @@ class UserNetFiles:
     net: Path
     additional: str  # comma-separated, as SUMO's ``-a`` takes them
     rerouter: Path
-
-
-def _rerouter_xml(netmap: UserNetMap) -> str:
-    lines = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        "<additional>",
-        f'    <rerouter id="parking" edges={quoteattr(" ".join(netmap.node_edges))} vTypes="ego">',
-        '        <interval begin="0" end="1e9">',
-    ]
-    for area in netmap.all_areas:
-        lines.append(f'            <parkingAreaReroute id={quoteattr(area)} visible="false"/>')
-    lines += ["        </interval>", "    </rerouter>", "</additional>"]
-    return "\n".join(lines) + "\n"
 
 
 def _split_areas(path: Path, places: list[Place]) -> str:
@@ -239,7 +226,7 @@ def user_net_files(netmap: UserNetMap) -> UserNetFiles:
             additional.append(_cached(folder, path.name.removesuffix(".gz"), text))
         else:
             additional.append(path)
-    rerouter = _cached(folder, "rerouter.add.xml", _rerouter_xml(netmap))
+    rerouter = _cached(folder, "rerouter.add.xml", rerouter_xml(netmap))
     return UserNetFiles(spec.net, ",".join(str(a) for a in additional), rerouter)
 
 
